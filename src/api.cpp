@@ -1,0 +1,124 @@
+// The C API edge: validate every argument, then call the C++ core.  Built
+// with -fno-exceptions: nothing can throw, so nothing crosses this edge.
+#include "eggcontact.h"
+
+#include "geometry.hpp"
+#include "query.hpp"
+
+#include <cmath>
+
+namespace {
+
+bool finite_pose(const egg_pose *q) {
+    return q != nullptr && std::isfinite(q->x) && std::isfinite(q->y) && std::isfinite(q->theta);
+}
+
+bool finite2(const double *v) { return v != nullptr && std::isfinite(v[0]) && std::isfinite(v[1]); }
+
+// NULL means the defaults; anything else must be a valid setting.
+bool read_options(const egg_options *o, egg::Settings *set) {
+    egg_options d;
+    egg_options_default(&d);
+    if (o == nullptr) o = &d;
+    if (o->solver != EGG_SOLVER_NEWTON && o->solver != EGG_SOLVER_GSL && o->solver != EGG_SOLVER_CHECKED)
+        return false;
+    if (o->max_iter < 1 || !(o->tol > 0.0) || !std::isfinite(o->tol) || !(o->check_tol >= 0.0) ||
+        !std::isfinite(o->check_tol))
+        return false;
+    *set = egg::Settings{o->solver, o->max_iter, o->tol, o->check_tol};
+    return true;
+}
+
+int fail(egg_contact *out, int status) {
+    if (out) {
+        *out = egg_contact{};
+        out->status = status;
+    }
+    return status;
+}
+
+}  // namespace
+
+extern "C" {
+
+int egg_shape_init(egg_shape *s, double a, double b, double K) {
+    if (s == nullptr) return EGG_EINVAL;
+    return egg::fill_shape(s, a, b, K);
+}
+
+int egg_shape_metrics(const egg_shape *s, egg_metrics *m) {
+    if (m == nullptr || !egg::shape_valid(s)) return EGG_EINVAL;
+    return egg::fill_metrics(*s, m);
+}
+
+void egg_options_default(egg_options *o) {
+    if (o == nullptr) return;
+    *o = egg_options{};
+    o->solver = EGG_SOLVER_NEWTON;
+    o->max_iter = 50;
+    o->tol = 1e-8;
+    o->check_tol = 1e-6;
+}
+
+int egg_precheck(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2) {
+    if (!s1 || !s2 || !q1 || !q2) return 1;
+    const double dx = q1->x - q2->x, dy = q1->y - q2->y, r = s1->rbound + s2->rbound;
+    // Kept to a few instructions: the full query checks the fingerprint; here
+    // a shape that egg_shape_init never filled (kind not 1..3) answers 1.
+    const bool made = static_cast<unsigned>(s1->kind - 1) < 3u && static_cast<unsigned>(s2->kind - 1) < 3u;
+    // !(d^2 > r^2) answers 1 for NaN too; the 1e-12 covers the rounding of d and r.
+    return !(made && dx * dx + dy * dy > r * r * (1.0 + 1e-12));
+}
+
+int egg_touching(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+                 const egg_options *opt, int *touching) {
+    if (touching) *touching = 0;
+    egg::Settings set;
+    if (!touching || !egg::shape_valid(s1) || !egg::shape_valid(s2) || !finite_pose(q1) || !finite_pose(q2) ||
+        !read_options(opt, &set))
+        return EGG_EINVAL;
+    egg_contact c;
+    const int st = egg::pair_query(*s1, *q1, *s2, *q2, set, egg::Level::kTouching, &c);
+    *touching = c.touching;
+    return st;
+}
+
+int egg_contact_query(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+                      const egg_options *opt, egg_contact *out) {
+    egg::Settings set;
+    if (!out || !egg::shape_valid(s1) || !egg::shape_valid(s2) || !finite_pose(q1) || !finite_pose(q2) ||
+        !read_options(opt, &set))
+        return fail(out, EGG_EINVAL);
+    return egg::pair_query(*s1, *q1, *s2, *q2, set, egg::Level::kContact, out);
+}
+
+int egg_wall_query(const egg_shape *s, const egg_pose *q, const double origin[2], const double normal[2],
+                   const egg_options *opt, egg_contact *out) {
+    egg::Settings set;
+    if (!out || !egg::shape_valid(s) || !finite_pose(q) || !finite2(origin) || !finite2(normal) ||
+        (normal[0] == 0.0 && normal[1] == 0.0) || !read_options(opt, &set))
+        return fail(out, EGG_EINVAL);
+    return egg::wall_query(*s, *q, origin, normal, set, out);
+}
+
+const char *egg_strerror(int status) {
+    switch (status) {
+    case EGG_OK: return "success";
+    case EGG_EINVAL:
+        return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], K not in [0, 1), "
+               "a shape not made by egg_shape_init, or bad options";
+    case EGG_ENOCONV: return "solver did not converge within max_iter; the result is its best estimate";
+    case EGG_EMISMATCH: return "EGG_SOLVER_CHECKED: the Newton and GSL solvers disagree beyond check_tol";
+    case EGG_ERANGE: return "output buffer too small; the count needed is reported";
+    default: return "unknown status code";
+    }
+}
+
+#define EGG_STR2(x) #x
+#define EGG_STR(x) EGG_STR2(x)
+
+const char *egg_version_string(void) {
+    return EGG_STR(EGG_VERSION_MAJOR) "." EGG_STR(EGG_VERSION_MINOR) "." EGG_STR(EGG_VERSION_PATCH);
+}
+
+}  // extern "C"

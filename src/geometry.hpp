@@ -1,0 +1,97 @@
+// Geometry of one egg in its local frame: the boundary curve and its
+// derivatives, the clamped potential, and the shape's derived data.
+// Formulas: ../shared/NOTES.md ("Boundary", "Ghost zones").
+#pragma once
+
+#include "eggcontact.h"
+
+#include <cmath>
+
+namespace egg {
+
+// Point of the boundary x = a cos t, y = b sin t / sqrt(1 + K cos t) and its
+// first two derivatives in t, at (c, s) = (cos t, sin t).
+struct CurvePoint {
+    double x, y, dx, dy, ddx, ddy;
+};
+
+// The egg's boundary point, given e = 1 + cos t separately: callers that know
+// t take e from the half angle, which keeps D = (1 - K) + K e and
+// y' = b N / D^3/2 accurate at the blunt end as K -> 1.
+inline CurvePoint egg_curve_point(const egg_shape &sh, double c, double s, double e) {
+    const double K = sh.K, q = 1.0 - K;
+    // On the curve D >= 1 - K; the clamp keeps a (c, s) that rounding moved
+    // off the unit circle from reaching sqrt of a negative number.
+    const double D = std::fmax(q + K * e, q);
+    const double rs = 1.0 / std::sqrt(D);  // D^-1/2
+    const double rD = rs * rs;             // D^-1
+    const double N = q * c + 0.5 * K * e * e;  // = c + (K/2)(1 + c^2), no cancellation
+    CurvePoint p;
+    p.x = sh.a * c;
+    p.dx = -sh.a * s;
+    p.ddx = -p.x;
+    p.y = sh.b * s * rs;
+    p.dy = sh.b * N * rs * rD;
+    p.ddy = sh.b * s * (1.5 * K * N - D * D) * rs * rD * rD;
+    return p;
+}
+
+// IsEgg = false compiles the ellipse (K = 0) without the sqrt and divisions.
+template <bool IsEgg>
+inline CurvePoint curve_point(const egg_shape &sh, double c, double s) {
+    if (IsEgg) return egg_curve_point(sh, c, s, 1.0 + c);
+    CurvePoint p;
+    p.x = sh.a * c;
+    p.dx = -sh.a * s;
+    p.ddx = -p.x;
+    p.y = sh.b * s;
+    p.dy = sh.b * c;
+    p.ddy = -p.y;
+    return p;
+}
+
+inline CurvePoint curve_point(const egg_shape &sh, double c, double s) {
+    return sh.kind == EGG_KIND_EGG ? curve_point<true>(sh, c, s) : curve_point<false>(sh, c, s);
+}
+
+// Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (NOTES.md): equal
+// to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
+inline double potential(const egg_shape &sh, double x, double y) {
+    const double L = std::fmax(1.0 + sh.k * x, 0.0);
+    return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
+}
+
+// Interior test of CONTRACT.md: f < 0 and 1 + kx > 0.
+inline bool inside(const egg_shape &sh, double x, double y) {
+    return 1.0 + sh.k * x > 0.0 && potential(sh, x, y) < 0.0;
+}
+
+// Fingerprint of the fields egg_shape_init sets; a shape whose check does not
+// match was not made (or was changed after being made) by egg_shape_init.
+unsigned int shape_fingerprint(const egg_shape &sh);
+
+inline bool shape_valid(const egg_shape *sh) {
+    return sh != nullptr && sh->check == shape_fingerprint(*sh);
+}
+
+// Mass-property integrals over t by the periodic trapezoidal rule (see
+// geometry.cpp): area, first moment and second moments in the shape frame.
+struct MassIntegrals {
+    double area, xc, J;
+};
+MassIntegrals mass_integrals(double a, double b, double K);
+
+// Largest distance from the mass centre to the boundary.
+double bounding_radius(const egg_shape &sh);
+
+// The paper's widest point: xm = -K a / (1 + sqrt(1 - K^2)) (no cancellation
+// at small K) and bmax = b sqrt(2 / (1 + sqrt(1 - K^2))) (NOTES.md).
+inline double widest_x(double a, double K) { return -K * a / (1.0 + std::sqrt((1.0 - K) * (1.0 + K))); }
+inline double widest_halfwidth(double b, double K) {
+    return b * std::sqrt(2.0 / (1.0 + std::sqrt((1.0 - K) * (1.0 + K))));
+}
+
+int fill_shape(egg_shape *sh, double a, double b, double K);
+int fill_metrics(const egg_shape &sh, egg_metrics *m);
+
+}  // namespace egg

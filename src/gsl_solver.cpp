@@ -1,0 +1,95 @@
+#include "gsl_solver.hpp"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+#include <cfloat>
+
+namespace egg {
+namespace {
+
+constexpr double kTwoPi = 6.28318530717958647692;
+
+struct SlopeCall {
+    const Objective1D *f;
+};
+
+// GSL reports a non-finite function value through its process-global error
+// handler (which aborts by default); the objective is finite for valid
+// input, and this keeps it so, whatever happens.
+double slope_trampoline(double t, void *p) {
+    const Objective1D *f = static_cast<SlopeCall *>(p)->f;
+    const double v = f->slope(f->ctx, t);
+    if (v != v) return 0.0;
+    if (v > DBL_MAX) return DBL_MAX;
+    if (v < -DBL_MAX) return -DBL_MAX;
+    return v;
+}
+
+// Brent on [lo, hi], where the slope goes from <= 0 to >= 0.  The solver
+// lives on the stack: no allocation (so no allocation failure, the one error
+// GSL would report through its handler here), nothing shared between threads.
+// The calls that can fail on bad arguments get none: lo < hi, the ends
+// straddle zero, the slope is finite, the tolerances are positive.
+double brent_root(const Objective1D &f, double lo, double hi, double tol, int max_iter, int *iters) {
+    const gsl_root_fsolver_type *type = gsl_root_fsolver_brent;
+    alignas(16) unsigned char state[512];
+    if (type->size > sizeof state) return 0.5 * (lo + hi);  // not the GSL we were built for
+    SlopeCall call{&f};
+    gsl_function fn;
+    fn.function = &slope_trampoline;
+    fn.params = &call;
+    gsl_root_fsolver solver;
+    solver.type = type;
+    solver.function = nullptr;
+    solver.root = 0.0;
+    solver.x_lower = lo;
+    solver.x_upper = hi;
+    solver.state = state;
+    if (gsl_root_fsolver_set(&solver, &fn, lo, hi) != GSL_SUCCESS) return 0.5 * (lo + hi);
+    for (int i = 0; i < max_iter; ++i) {
+        ++*iters;
+        if (gsl_root_fsolver_iterate(&solver) != GSL_SUCCESS) break;
+        const double a = gsl_root_fsolver_x_lower(&solver), b = gsl_root_fsolver_x_upper(&solver);
+        if (gsl_root_test_interval(a, b, tol, 0.0) == GSL_SUCCESS) break;
+    }
+    return gsl_root_fsolver_root(&solver);
+}
+
+}  // namespace
+
+Minimum gsl_minimize(const Objective1D &f, int samples, double tol, int max_iter) {
+    Minimum best{1.0, 0.0, 0.0, 0.0, 0.0, 0, true};
+    const double h = kTwoPi / samples;
+    double X, Y;
+    bool have = false;
+    auto consider = [&](double t) {
+        const double v = f.value(f.ctx, t, &X, &Y);
+        if (!have || v < best.g) {
+            best.g = v;
+            best.c = std::cos(t);
+            best.s = std::sin(t);
+            best.X = X;
+            best.Y = Y;
+            have = true;
+        }
+    };
+    double d0 = f.slope(f.ctx, 0.0);
+    double dprev = d0;
+    for (int i = 1; i <= samples; ++i) {
+        const double t = i * h;
+        const double d = i == samples ? d0 : f.slope(f.ctx, t);
+        ++best.evaluations;
+        if (dprev < 0.0 && d >= 0.0) {  // a minimum in [t - h, t]
+            int it = 0;
+            consider(brent_root(f, t - h, t, tol, max_iter, &it));
+            best.evaluations += it;
+            if (it >= max_iter) best.converged = false;
+        }
+        dprev = d;
+    }
+    if (!have) consider(0.0);  // a constant objective: any point is a minimum
+    return best;
+}
+
+}  // namespace egg

@@ -1,0 +1,94 @@
+// The modified Newton method of the paper: minimise a smooth function of the
+// boundary parameter t, carried as (cos t, sin t) and rotated per step so the
+// loop calls no trigonometric function.  Safeguards: a step limit, descent
+// with backtracking, and a fixed-size fallback step where the curvature is not
+// positive.  No allocation, no state outside the call.
+#pragma once
+
+#include "pair.hpp"
+
+#include <cmath>
+
+namespace egg {
+
+struct Minimum {
+    double c, s;     // (cos t, sin t) at the minimum
+    double g;        // the objective there
+    double X, Y;     // the point, in the objective's frame
+    int evaluations; // objective evaluations spent (the "iterations")
+    bool converged;  // false: stopped at max_iter
+};
+
+enum class Goal {
+    kMinimum,  // converge to |step| < tol
+    kSign,     // stop as soon as the sign of the minimum is certain
+};
+
+// Rotate (c, s) by the angle 2 atan(d/2) (= d - d^3/12 + ...): an exact
+// rotation from one division, which keeps (c, s) on the unit circle.
+inline void rotate(double *c, double *s, double d) {
+    const double u = 0.5 * d, den = 1.0 / (1.0 + u * u);
+    const double cd = (1.0 - u * u) * den, sd = 2.0 * u * den;
+    const double c0 = *c;
+    *c = c0 * cd - *s * sd;
+    *s = *s * cd + c0 * sd;
+}
+
+// obj(c, s) returns a PotentialAlong (value, two derivatives, point).  e is
+// the objective already evaluated at the start (c, s); `used` evaluations
+// have been spent on choosing that start.
+template <class Obj>
+Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, double tol, int max_iter,
+                        Goal goal, int used) {
+    const double kMaxStep = 1.0;    // rad; keeps a far start from jumping basins blindly
+    const double kQuadratic = 1e-4; // below this step the quadratic model is trusted
+    Minimum m{c, s, e.g, e.X, e.Y, used, false};
+    for (;;) {
+        if (goal == Goal::kSign && e.g < 0.0) {  // a boundary point inside: certain
+            m.converged = true;
+            break;
+        }
+        double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -kMaxStep : kMaxStep);
+        if (std::fabs(d) > kMaxStep) d = std::copysign(kMaxStep, d);
+        if (std::fabs(d) < tol) {
+            // converged: take the last (tiny) step by extrapolation, no evaluation
+            rotate(&c, &s, d);
+            m = Minimum{c, s, e.g + d * (e.g1 + 0.5 * d * e.g2), e.X + d * e.X1, e.Y + d * e.Y1,
+                        m.evaluations, true};
+            return m;
+        }
+        // kSign on a near miss: the quadratic model's minimum is far above 0
+        if (goal == Goal::kSign && e.g2 > 0.0 && std::fabs(d) < 0.1 && e.g > 4.0 * std::fabs(e.g1 * d)) {
+            m.converged = true;
+            break;
+        }
+        if (m.evaluations >= max_iter) break;
+        double ct, st;
+        PotentialAlong t;
+        for (;;) {
+            ct = c;
+            st = s;
+            rotate(&ct, &st, d);
+            t = obj(ct, st);
+            ++m.evaluations;
+            if (t.g <= e.g || (e.g2 > 0.0 && std::fabs(d) < kQuadratic)) break;
+            if (m.evaluations >= max_iter) {
+                m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
+                return m;
+            }
+            d *= 0.5;
+            if (std::fabs(d) < tol) {  // no descent left: a minimum up to rounding
+                m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
+                m.converged = true;
+                return m;
+            }
+        }
+        c = ct;
+        s = st;
+        e = t;
+    }
+    m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
+    return m;
+}
+
+}  // namespace egg

@@ -1,0 +1,378 @@
+// Contact queries: the geometric-potential pair contact at the level asked
+// for, and the egg against a wall.  Everything is computed in egg 2's (or
+// the egg's) local frame from pose differences, and only the final points
+// are moved to global coordinates.
+#include "query.hpp"
+
+#include "gsl_solver.hpp"
+#include "newton.hpp"
+
+#include <cmath>
+
+namespace egg {
+namespace {
+
+// Unit vector along (x, y); (1, 0) for the zero vector.  Inputs are bounded
+// (sizes in [1e-50, 1e50], pairs within their bounding circles): no overflow.
+inline void unit(double x, double y, double *c, double *s) {
+    const double r2 = x * x + y * y;
+    if (!(r2 > 0.0)) {
+        *c = 1.0;
+        *s = 0.0;
+        return;
+    }
+    const double r = 1.0 / std::sqrt(r2);
+    *c = x * r;
+    *s = y * r;
+}
+
+// The two particular points, in egg 2's local frame.
+struct GpResult {
+    bool touching;
+    bool converged;
+    int evaluations;
+    double p1x, p1y;  // P1 on egg 1's boundary
+    double p2x, p2y;  // P2 on egg 2's boundary
+};
+
+// The GP method for one pair, whatever solves the two 1-D searches:
+//   search1(ux, uy, goal): P1 (in egg 2's frame), u = direction from egg 1's
+//     mass centre to egg 2's, in egg 1's frame;
+//   search2(px, py, ux, uy): P2 (in egg 1's frame), p = P1 in egg 2's frame,
+//     u = direction from egg 2's mass centre to egg 1's, in egg 2's frame.
+// Touching: f2(P1) < 0, or egg 2 inside egg 1 (its centre is inside and the
+// boundaries do not cross).  That covers every case of CONTRACT.md, the same
+// set included, with one search on a near miss.
+template <class Search1, class Search2>
+GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, Search1 search1,
+                  Search2 search2) {
+    const Frame T21 = T12.inverse();
+    double c2x, c2y, c1x, c1y;
+    T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
+    T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
+    const bool c2_in_1 = inside(s1, c2x, c2y);
+    GpResult r{};
+    r.converged = true;
+    if (level == Level::kTouching && (c2_in_1 || inside(s2, c1x, c1y))) {
+        r.touching = true;  // a mass centre inside the other egg: certain, no search
+        return r;
+    }
+    const Minimum m1 = search1(c2x - s1.xc, c2y, level == Level::kTouching ? Goal::kSign : Goal::kMinimum);
+    r.evaluations = m1.evaluations;
+    r.converged = m1.converged;
+    r.touching = m1.g < 0.0 || c2_in_1;
+    if (!r.touching || level == Level::kTouching) return r;
+    r.p1x = m1.X;
+    r.p1y = m1.Y;
+    const Minimum m2 = search2(m1.X, m1.Y, c1x - s2.xc, c1y);
+    r.evaluations += m2.evaluations;
+    r.converged = r.converged && m2.converged;
+    T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
+    return r;
+}
+
+// B's potential along A's boundary, for the Newton loop.
+template <bool EggA, bool EggB>
+struct AlongBoundary {
+    const egg_shape &A, &B;
+    const Frame &T;
+    PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(A, B, T, c, s); }
+};
+
+// Newton from the better of two starts, given as directions (x, y) ~ (cos t, sin t).
+template <class Obj>
+Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, const Settings &set, Goal goal) {
+    double c, s, c2, s2;
+    unit(x1, y1, &c, &s);
+    PotentialAlong e = obj(c, s);
+    int used = 1;
+    unit(x2, y2, &c2, &s2);
+    if (!(goal == Goal::kSign && e.g < 0.0) && (c2 != c || s2 != s)) {
+        const PotentialAlong e2 = obj(c2, s2);
+        ++used;
+        if (e2.g < e.g) {
+            e = e2;
+            c = c2;
+            s = s2;
+        }
+    }
+    return newton_minimize(obj, e, c, s, set.tol, set.max_iter, goal, used);
+}
+
+template <bool Egg1, bool Egg2>
+GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set) {
+    const Frame T21 = T12.inverse();
+    const AlongBoundary<Egg1, Egg2> along1{s1, s2, T12};
+    const AlongBoundary<Egg2, Egg1> along2{s2, s1, T21};
+    // Starts on egg 1: the point whose (ellipse) normal is along u, and the
+    // point in direction u.  On egg 2: the point "above" P1 (the same scaled
+    // angle), and the normal start towards egg 1.
+    auto search1 = [&](double ux, double uy, Goal goal) {
+        return newton_from(along1, s1.a * ux, s1.b * uy, s1.b * ux, s1.a * uy, set, goal);
+    };
+    auto search2 = [&](double px, double py, double ux, double uy) {
+        return newton_from(along2, s2.b * px, s2.a * py, s2.a * ux, s2.b * uy, set, Goal::kMinimum);
+    };
+    return gp_solve(s1, s2, T12, level, search1, search2);
+}
+
+// Two circles: the particular points lie on the line of centres.
+GpResult circles_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    GpResult r{};
+    r.converged = true;
+    const double d = std::hypot(T12.ox, T12.oy);  // egg 1's centre in egg 2's frame
+    double ux, uy;
+    unit(-T12.ox, -T12.oy, &ux, &uy);  // from 1 to 2
+    r.touching = d < s1.a + s2.a;
+    r.p1x = T12.ox + s1.a * ux;
+    r.p1y = T12.oy + s1.a * uy;
+    r.p2x = -s2.a * ux;
+    r.p2y = -s2.a * uy;
+    return r;
+}
+
+GpResult newton_dispatch(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level,
+                         const Settings &set) {
+    const bool e1 = s1.kind == EGG_KIND_EGG, e2 = s2.kind == EGG_KIND_EGG;
+    if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) return circles_gp(s1, s2, T12);
+    if (e1) return e2 ? newton_gp<true, true>(s1, s2, T12, level, set) : newton_gp<true, false>(s1, s2, T12, level, set);
+    return e2 ? newton_gp<false, true>(s1, s2, T12, level, set) : newton_gp<false, false>(s1, s2, T12, level, set);
+}
+
+// ---- the GSL path: its own chain rule, t-parametrised, global grid ----
+
+struct GslPairCtx {
+    const egg_shape *A, *B;
+    const Frame *T;
+};
+
+double gsl_pair_value(const void *p, double t, double *X, double *Y) {
+    const GslPairCtx &q = *static_cast<const GslPairCtx *>(p);
+    const CurvePoint cp = curve_point(*q.A, std::cos(t), std::sin(t));
+    q.T->apply(cp.x, cp.y, X, Y);
+    return potential(*q.B, *X, *Y);
+}
+
+double gsl_pair_slope(const void *p, double t) {
+    const GslPairCtx &q = *static_cast<const GslPairCtx *>(p);
+    const CurvePoint cp = curve_point(*q.A, std::cos(t), std::sin(t));
+    double X, Y, gx, gy;
+    q.T->apply(cp.x, cp.y, &X, &Y);
+    potential_gradient(*q.B, X, Y, &gx, &gy);
+    return gx * (q.T->r00 * cp.dx + q.T->r01 * cp.dy) + gy * (q.T->r10 * cp.dx + q.T->r11 * cp.dy);
+}
+
+double aspect(const egg_shape &s) { return s.a > s.b ? s.a / s.b : s.b / s.a; }
+
+// Grid fine enough that no two minima of the potential share a cell: finer
+// for elongated eggs and for very different sizes.
+int gsl_samples(const egg_shape &A, const egg_shape &B) {
+    const double size = A.rbound > B.rbound ? A.rbound / B.rbound : B.rbound / A.rbound;
+    const double n = 128.0 + 32.0 * (aspect(A) + aspect(B) + size);
+    return n > 4096.0 ? 4096 : static_cast<int>(n);
+}
+
+GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set) {
+    const Frame T21 = T12.inverse();
+    const GslPairCtx ctx1{&s1, &s2, &T12}, ctx2{&s2, &s1, &T21};
+    const Objective1D f1{&gsl_pair_value, &gsl_pair_slope, &ctx1};
+    const Objective1D f2{&gsl_pair_value, &gsl_pair_slope, &ctx2};
+    const int n = gsl_samples(s1, s2);
+    auto search1 = [&](double, double, Goal) { return gsl_minimize(f1, n, set.tol, set.max_iter); };
+    auto search2 = [&](double, double, double, double) { return gsl_minimize(f2, n, set.tol, set.max_iter); };
+    return gp_solve(s1, s2, T12, level, search1, search2);
+}
+
+// Same shape at the same pose (an ellipse also turned by pi, a circle turned
+// by anything): both minima are 0 and the particular points are anywhere.
+bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
+    if (s1.a != s2.a || s1.b != s2.b || s1.K != s2.K) return false;
+    const double eps = 1e-15;
+    if (std::fabs(T.ox) > eps * s1.a || std::fabs(T.oy) > eps * s1.a) return false;
+    if (s1.kind == EGG_KIND_CIRCLE) return true;
+    if (std::fabs(T.r10) > eps) return false;
+    return T.r00 > 0.0 || s1.kind == EGG_KIND_ELLIPSE;
+}
+
+void to_global(const egg_shape &s, const egg_pose &q, double c, double sn, double x, double y, double g[2]) {
+    x -= s.xc;
+    g[0] = q.x + c * x - sn * y;
+    g[1] = q.y + sn * x + c * y;
+}
+
+}  // namespace
+
+int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+               const Settings &set, Level level, egg_contact *out) {
+    *out = egg_contact{};
+    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rbound + s2.rbound;
+    if (dx * dx + dy * dy > rs * rs * (1.0 + 1e-12)) return EGG_OK;  // apart: nothing to solve
+    const double c1 = std::cos(q1.theta), sn1 = std::sin(q1.theta);
+    const double c2 = std::cos(q2.theta), sn2 = std::sin(q2.theta);
+    const Frame T12 = frame_between(s1, q1, c1, sn1, s2, q2, c2, sn2);
+
+    if (same_set(s1, s2, T12)) {
+        out->touching = 1;
+        if (level == Level::kContact) {  // P1 = P2 = egg 1's pointed tip; normal along its axis
+            double px, py;
+            T12.apply(s1.a, 0.0, &px, &py);
+            to_global(s2, q2, c2, sn2, px, py, out->p1);
+            out->p2[0] = out->point[0] = out->p1[0];
+            out->p2[1] = out->point[1] = out->p1[1];
+            out->normal[0] = c1;
+            out->normal[1] = sn1;
+        }
+        return EGG_OK;
+    }
+
+    auto solve = [&](const Frame &T, int solver) {
+        return solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T, level, set) : newton_dispatch(s1, s2, T, level, set);
+    };
+    GpResult r = solve(T12, set.solver);
+    int status = r.converged ? EGG_OK : EGG_ENOCONV;
+    int evaluations = r.evaluations;
+    if (set.solver == EGG_SOLVER_CHECKED) {
+        const GpResult g = solve(T12, EGG_SOLVER_GSL);
+        evaluations += g.evaluations;
+        const double ov_n = std::hypot(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching;
+        const double ov_g = std::hypot(g.p1x - g.p2x, g.p1y - g.p2y) * g.touching;
+        const double scale = std::fmin(s1.b, s2.b);
+        if (r.touching != g.touching || std::fabs(ov_n - ov_g) > set.check_tol * scale) status = EGG_EMISMATCH;
+    }
+    out->touching = r.touching;
+    out->iterations = evaluations;
+    out->status = status;
+    if (!r.touching || level == Level::kTouching) return status;
+
+    double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y;
+    const double h = std::hypot(nx, ny);
+    // Below h_small the direction of P1 - P2 drowns in rounding (the points
+    // are known to ~1e-16 of the size).  Its limit as the overlap vanishes
+    // is a constant of the configuration (NOTES.md), so take it from the same
+    // pair pushed to overlap h_small along the common normal: continuous at
+    // h_small and within ~h_small/size rad of the limit below it.
+    const double h_small = 1e-7 * std::fmin(std::fmin(s1.a, s1.b), std::fmin(s2.a, s2.b));
+    if (h < h_small) {
+        double g1x, g1y, g2x, g2y, cx, cy;
+        potential_gradient(s2, r.p1x, r.p1y, &g2x, &g2y);  // egg 2's outward normal at P1
+        const Frame T21 = T12.inverse();
+        double q2x, q2y;
+        T21.apply(r.p2x, r.p2y, &q2x, &q2y);
+        potential_gradient(s1, q2x, q2y, &g1x, &g1y);      // egg 1's outward normal at P2
+        double ux, uy, vx, vy;
+        unit(g2x, g2y, &ux, &uy);
+        unit(T12.r00 * g1x + T12.r01 * g1y, T12.r10 * g1x + T12.r11 * g1y, &vx, &vy);
+        unit(vx - ux, vy - uy, &cx, &cy);  // common normal estimate, from 1 to 2
+        Frame deeper = T12;
+        deeper.ox += (h_small - h) * cx;
+        deeper.oy += (h_small - h) * cy;
+        const GpResult d = solve(deeper, set.solver == EGG_SOLVER_GSL ? EGG_SOLVER_GSL : EGG_SOLVER_NEWTON);
+        out->iterations += d.evaluations;
+        nx = cx;
+        ny = cy;
+        if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) {
+            nx = d.p1x - d.p2x;
+            ny = d.p1y - d.p2y;
+        }
+    }
+    double ux, uy;
+    unit(nx, ny, &ux, &uy);
+    out->overlap = h;
+    out->normal[0] = c2 * ux - sn2 * uy;
+    out->normal[1] = sn2 * ux + c2 * uy;
+    to_global(s2, q2, c2, sn2, r.p1x, r.p1y, out->p1);
+    to_global(s2, q2, c2, sn2, r.p2x, r.p2y, out->p2);
+    // midpoint in the local frame, then moved: no cancellation far from the origin
+    to_global(s2, q2, c2, sn2, 0.5 * (r.p1x + r.p2x), 0.5 * (r.p1y + r.p2y), out->point);
+    return status;
+}
+
+// ---- egg against a wall ----
+
+namespace {
+
+// Height above the wall line, n . (p - o), along the egg's boundary: a linear
+// function of the local point p, v = the wall normal in the egg's frame.
+template <bool IsEgg>
+struct WallHeight {
+    const egg_shape &S;
+    double vx, vy, w0;
+    PotentialAlong operator()(double c, double s) const {
+        const CurvePoint p = curve_point<IsEgg>(S, c, s);
+        return PotentialAlong{w0 + vx * p.x + vy * p.y, vx * p.dx + vy * p.dy, vx * p.ddx + vy * p.ddy,
+                              p.x, p.y, p.dx, p.dy};
+    }
+};
+
+struct GslWallCtx {
+    const egg_shape *S;
+    double vx, vy, w0;
+};
+
+double gsl_wall_value(const void *p, double t, double *X, double *Y) {
+    const GslWallCtx &q = *static_cast<const GslWallCtx *>(p);
+    const CurvePoint cp = curve_point(*q.S, std::cos(t), std::sin(t));
+    *X = cp.x;
+    *Y = cp.y;
+    return q.w0 + q.vx * cp.x + q.vy * cp.y;
+}
+
+double gsl_wall_slope(const void *p, double t) {
+    const GslWallCtx &q = *static_cast<const GslWallCtx *>(p);
+    const CurvePoint cp = curve_point(*q.S, std::cos(t), std::sin(t));
+    return q.vx * cp.dx + q.vy * cp.dy;
+}
+
+template <bool IsEgg>
+Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const Settings &set) {
+    const WallHeight<IsEgg> h{s, vx, vy, w0};
+    // start: the ellipse's support point along -v
+    return newton_from(h, -s.a * vx, -s.b * vy, -s.a * vx, -s.b * vy, set, Goal::kMinimum);
+}
+
+}  // namespace
+
+int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
+               const Settings &set, egg_contact *out) {
+    *out = egg_contact{};
+    double nx, ny;
+    unit(normal[0], normal[1], &nx, &ny);
+    const double height = nx * (q.x - origin[0]) + ny * (q.y - origin[1]);  // of the mass centre
+    if (height > s.rbound * (1.0 + 1e-12)) return EGG_OK;  // clear of the wall
+    const double c = std::cos(q.theta), sn = std::sin(q.theta);
+    const double vx = c * nx + sn * ny, vy = -sn * nx + c * ny;  // wall normal in the egg's frame
+    const double w0 = height - vx * s.xc;
+    Minimum m;
+    int status = EGG_OK, evaluations = 0;
+    const GslWallCtx ctx{&s, vx, vy, w0};
+    const Objective1D f{&gsl_wall_value, &gsl_wall_slope, &ctx};
+    if (set.solver == EGG_SOLVER_GSL) {
+        m = gsl_minimize(f, 128, set.tol, set.max_iter);
+    } else {
+        m = s.kind == EGG_KIND_EGG ? wall_newton<true>(s, vx, vy, w0, set) : wall_newton<false>(s, vx, vy, w0, set);
+    }
+    evaluations = m.evaluations;
+    if (!m.converged) status = EGG_ENOCONV;
+    if (set.solver == EGG_SOLVER_CHECKED) {
+        const Minimum g = gsl_minimize(f, 128, set.tol, set.max_iter);
+        evaluations += g.evaluations;
+        const double ov_n = m.g < 0.0 ? -m.g : 0.0, ov_g = g.g < 0.0 ? -g.g : 0.0;
+        if ((m.g < 0.0) != (g.g < 0.0) || std::fabs(ov_n - ov_g) > set.check_tol * s.b) status = EGG_EMISMATCH;
+    }
+    out->iterations = evaluations;
+    out->status = status;
+    if (!(m.g < 0.0)) return status;
+    out->touching = 1;
+    out->overlap = -m.g;
+    to_global(s, q, c, sn, m.X, m.Y, out->p1);
+    // P2: P1 projected onto the wall line; the contact point halfway
+    out->p2[0] = out->p1[0] + out->overlap * nx;
+    out->p2[1] = out->p1[1] + out->overlap * ny;
+    out->point[0] = out->p1[0] + 0.5 * out->overlap * nx;
+    out->point[1] = out->p1[1] + 0.5 * out->overlap * ny;
+    out->normal[0] = -nx;
+    out->normal[1] = -ny;
+    return status;
+}
+
+}  // namespace egg

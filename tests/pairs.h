@@ -1,0 +1,78 @@
+/* Fixed-seed random egg pairs in the regimes the tests (and the benchmark)
+ * need: light and moderate overlaps, near misses.  A pair is placed by
+ * bisecting along a random direction for the separation at which the two
+ * just touch, then moving in or out by a chosen fraction of min(b1, b2). */
+#ifndef EGG_TEST_PAIRS_H
+#define EGG_TEST_PAIRS_H
+
+#include "eggcontact.h"
+
+#include <math.h>
+#include <stddef.h>
+
+typedef struct test_rng { unsigned long long s; } test_rng;
+
+static double rng_uniform(test_rng *r) { /* xorshift64*, in [0, 1) */
+    r->s ^= r->s >> 12;
+    r->s ^= r->s << 25;
+    r->s ^= r->s >> 27;
+    return (double)((r->s * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
+}
+static double rng_range(test_rng *r, double lo, double hi) { return lo + (hi - lo) * rng_uniform(r); }
+
+enum { PAIR_LIGHT = 0, PAIR_MODERATE = 1, PAIR_NEAR_MISS = 2 };
+
+typedef struct test_pair {
+    double a1, b1, K1, a2, b2, K2;
+    egg_pose q1, q2;
+    int regime;
+    double delta; /* how far in (or out, near miss) from first contact */
+} test_pair;
+
+/* Random shape: K in [0, kmax] (a tenth of them exactly 0), a/b in [1, abmax],
+   size in [0.5, 2]; the pointed axis is the long one. */
+static void random_shape(test_rng *r, double kmax, double abmax, double *a, double *b, double *K) {
+    double size = rng_range(r, 0.5, 2.0), ab = rng_range(r, 1.0, abmax);
+    *K = rng_uniform(r) < 0.1 ? 0.0 : rng_range(r, 0.0, kmax);
+    *a = size * sqrt(ab);
+    *b = size / sqrt(ab);
+}
+
+/* Separation along (ux, uy) at which the pair first touches, by bisection
+   on egg_touching. */
+static double contact_distance(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2,
+                               egg_pose q2, double ux, double uy) {
+    double lo = 0.0, hi = s1->rbound + s2->rbound;
+    int i, t = 0;
+    for (i = 0; i < 60; ++i) {
+        double mid = 0.5 * (lo + hi);
+        q2.x = q1->x + mid * ux;
+        q2.y = q1->y + mid * uy;
+        egg_touching(s1, q1, s2, &q2, NULL, &t);
+        if (t) lo = mid; else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void random_pair(test_rng *r, int regime, double kmax, double abmax, double offset, test_pair *p) {
+    egg_shape s1, s2;
+    double phi = rng_range(r, 0.0, 6.283185307179586), ux = cos(phi), uy = sin(phi), d, bmin;
+    random_shape(r, kmax, abmax, &p->a1, &p->b1, &p->K1);
+    random_shape(r, kmax, abmax, &p->a2, &p->b2, &p->K2);
+    egg_shape_init(&s1, p->a1, p->b1, p->K1);
+    egg_shape_init(&s2, p->a2, p->b2, p->K2);
+    p->q1.x = offset * rng_range(r, -1.0, 1.0);
+    p->q1.y = offset * rng_range(r, -1.0, 1.0);
+    p->q1.theta = rng_range(r, -3.2, 3.2);
+    p->q2.theta = rng_range(r, -3.2, 3.2);
+    d = contact_distance(&s1, &p->q1, &s2, p->q2, ux, uy);
+    bmin = p->b1 < p->b2 ? p->b1 : p->b2;
+    if (regime == PAIR_LIGHT) p->delta = -bmin * pow(10.0, rng_range(r, -6.0, -2.0));
+    else if (regime == PAIR_MODERATE) p->delta = -bmin * pow(10.0, rng_range(r, -2.0, log10(0.2)));
+    else p->delta = bmin * pow(10.0, rng_range(r, -6.0, -1.0));
+    p->regime = regime;
+    p->q2.x = p->q1.x + (d + p->delta) * ux;
+    p->q2.y = p->q1.y + (d + p->delta) * uy;
+}
+
+#endif

@@ -1,0 +1,33 @@
+/* An independent reference for the tests: the contract's definitions
+ * evaluated by brute force in long double (dense sampling of the boundary
+ * parameter, every sampled local minimum refined by golden section).  It
+ * shares no code with the library: only the formulas of CONTRACT.md. */
+#ifndef EGG_TEST_REFERENCE_H
+#define EGG_TEST_REFERENCE_H
+
+typedef struct ref_egg {
+    long double a, b, K, xc;          /* xc from the reference's own quadrature */
+    long double x, y, theta;          /* pose of the mass centre */
+    long double cth, sth;             /* cos and sin of theta */
+} ref_egg;
+
+typedef struct ref_contact {
+    int touching;
+    long double f1, f2;               /* f2(P1) and f1(P2), the two minima */
+    long double p1[2], p2[2];         /* global */
+    long double overlap;              /* |P1 - P2| when touching */
+    long double normal[2];            /* (P1 - P2)/|P1 - P2| */
+} ref_contact;
+
+/* Mass-centre abscissa by the midpoint rule on 2^16 cells in x. */
+long double ref_xc(long double a, long double b, long double K);
+/* Area, polar moment about the mass centre, perimeter by long double quadrature. */
+void ref_mass(long double a, long double b, long double K, long double *area, long double *J,
+              long double *perimeter);
+
+void ref_make(ref_egg *e, double a, double b, double K, double x, double y, double theta);
+void ref_gp(const ref_egg *e1, const ref_egg *e2, ref_contact *out);
+/* Egg against the half-plane {n . (p - o) < 0}: least n . (p - o) over the boundary. */
+long double ref_wall(const ref_egg *e, const double o[2], const double n[2], long double p1[2]);
+
+#endif
