@@ -5,6 +5,7 @@
 #include "geometry.hpp"
 #include "query.hpp"
 
+#include <cfloat>
 #include <cmath>
 
 namespace {
@@ -66,8 +67,10 @@ int egg_precheck(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, c
     // Kept to a few instructions: the full query checks the fingerprint; here
     // a shape that egg_shape_init never filled (kind not 1..3) answers 1.
     const bool made = static_cast<unsigned>(s1->kind - 1) < 3u && static_cast<unsigned>(s2->kind - 1) < 3u;
-    // !(d^2 > r^2) answers 1 for NaN too; the 1e-12 covers the rounding of d and r.
-    return !(made && dx * dx + dy * dy > r * r * (1.0 + 1e-12));
+    // The comparisons answer 1 for NaN and Inf too; the 1e-12 covers the
+    // rounding of d and r.
+    const double d2 = dx * dx + dy * dy;
+    return !(made && d2 > r * r * (1.0 + 1e-12) && d2 <= DBL_MAX);
 }
 
 int egg_touching(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,

@@ -8,6 +8,9 @@
 #include "pair.hpp"
 
 #include <cmath>
+#ifdef EGG_TRACE
+#include <cstdio>
+#endif
 
 namespace egg {
 
@@ -34,22 +37,25 @@ inline void rotate(double *c, double *s, double d) {
     *s = *s * cd + c0 * sd;
 }
 
-// obj(c, s) returns a PotentialAlong (value, two derivatives, point).  e is
-// the objective already evaluated at the start (c, s); `used` evaluations
-// have been spent on choosing that start.
+// obj(c, s) returns a PotentialAlong (value, two derivatives, point), and
+// obj.suspicious(point) tells where the search should stop and be looked at
+// again by the caller (a ghost-line valley, see query.cpp).  e is the
+// objective already evaluated at the start (c, s).  max_iter bounds the
+// evaluations of this loop (the start's are not counted).
 template <class Obj>
 Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, double tol, int max_iter,
-                        Goal goal, int used) {
+                        Goal goal) {
     const double kMaxStep = 1.0;    // rad; keeps a far start from jumping basins blindly
     const double kQuadratic = 1e-4; // below this step the quadratic model is trusted
-    Minimum m{c, s, e.g, e.X, e.Y, used, false};
+    double radius = kMaxStep;       // trust radius: grows after success, shrinks on failure
+    Minimum m{c, s, e.g, e.X, e.Y, 0, false};
     for (;;) {
         if (goal == Goal::kSign && e.g < 0.0) {  // a boundary point inside: certain
             m.converged = true;
             break;
         }
-        double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -kMaxStep : kMaxStep);
-        if (std::fabs(d) > kMaxStep) d = std::copysign(kMaxStep, d);
+        double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -radius : radius);
+        if (std::fabs(d) > radius) d = std::copysign(radius, d);
         if (std::fabs(d) < tol) {
             // converged: take the last (tiny) step by extrapolation, no evaluation
             rotate(&c, &s, d);
@@ -71,6 +77,9 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
             rotate(&ct, &st, d);
             t = obj(ct, st);
             ++m.evaluations;
+#ifdef EGG_TRACE
+            std::fprintf(stderr, "  d=%-12.4g c=%-10.6f s=%-10.6f g=%-12.6g g1=%-12.4g g2=%-12.4g X=%-9.4f Y=%-9.4f\n", d, ct, st, t.g, t.g1, t.g2, t.X, t.Y);
+#endif
             if (t.g <= e.g || (e.g2 > 0.0 && std::fabs(d) < kQuadratic)) break;
             if (m.evaluations >= max_iter) {
                 m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
@@ -83,9 +92,14 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
                 return m;
             }
         }
+        radius = std::fmin(kMaxStep, 2.0 * std::fabs(d));
         c = ct;
         s = st;
         e = t;
+        if (obj.suspicious(e)) {  // hand back to the caller, which looks again
+            m.converged = true;
+            break;
+        }
     }
     m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
     return m;

@@ -35,36 +35,53 @@ struct GpResult {
     double p2x, p2y;  // P2 on egg 2's boundary
 };
 
-// The GP method for one pair, whatever solves the two 1-D searches:
-//   search1(ux, uy, goal): P1 (in egg 2's frame), u = direction from egg 1's
-//     mass centre to egg 2's, in egg 1's frame;
-//   search2(px, py, ux, uy): P2 (in egg 1's frame), p = P1 in egg 2's frame,
-//     u = direction from egg 2's mass centre to egg 1's, in egg 2's frame.
+// The GP method for one pair, whatever solves the two 1-D searches.
+// search1(hint, hx, hy, ux, uy, goal) gives P1 (in egg 2's frame) and
+// search2(...) gives P2 (in egg 1's frame); u is the direction from the
+// searched egg's mass centre to the other's, in the searched egg's frame, and
+// (hx, hy), when hint is set, a point of that frame near which the answer is
+// expected (P1 for search 2, P2 for search 1).
 // Touching: f2(P1) < 0, or egg 2 inside egg 1 (its centre is inside and the
-// boundaries do not cross).  That covers every case of CONTRACT.md, the same
-// set included, with one search on a near miss.
+// boundaries do not cross): every case of CONTRACT.md, the same set included,
+// with one search on a near miss.  For `hard` pairs (elongated, or K > 0.9,
+// whose potentials have several valleys) a near miss is confirmed by the
+// second search, and P1 searched again from P2 if that one finds an overlap.
 template <class Search1, class Search2>
-GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, Search1 search1,
-                  Search2 search2) {
+GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, bool hard,
+                  Search1 search1, Search2 search2) {
     const Frame T21 = T12.inverse();
     double c2x, c2y, c1x, c1y;
     T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
     T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
     const bool c2_in_1 = inside(s1, c2x, c2y);
+    const double u1x = c2x - s1.xc, u1y = c2y, u2x = c1x - s2.xc, u2y = c1y;
+    const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
     r.converged = true;
     if (level == Level::kTouching && (c2_in_1 || inside(s2, c1x, c1y))) {
         r.touching = true;  // a mass centre inside the other egg: certain, no search
         return r;
     }
-    const Minimum m1 = search1(c2x - s1.xc, c2y, level == Level::kTouching ? Goal::kSign : Goal::kMinimum);
+    Minimum m1 = search1(false, 0.0, 0.0, u1x, u1y, goal);
     r.evaluations = m1.evaluations;
     r.converged = m1.converged;
     r.touching = m1.g < 0.0 || c2_in_1;
+    if (!r.touching && hard) {
+        const Minimum m2 = search2(false, 0.0, 0.0, u2x, u2y, goal);
+        r.evaluations += m2.evaluations;
+        if (m2.g < 0.0) {  // the first search missed the overlap
+            r.touching = true;
+            if (level == Level::kTouching) return r;
+            const Minimum again = search1(true, m2.X, m2.Y, u1x, u1y, goal);
+            r.evaluations += again.evaluations;
+            if (again.g < m1.g) m1 = again;
+            r.converged = m1.converged && m2.converged;
+        }
+    }
     if (!r.touching || level == Level::kTouching) return r;
     r.p1x = m1.X;
     r.p1y = m1.Y;
-    const Minimum m2 = search2(m1.X, m1.Y, c1x - s2.xc, c1y);
+    const Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal);
     r.evaluations += m2.evaluations;
     r.converged = r.converged && m2.converged;
     T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
@@ -77,26 +94,83 @@ struct AlongBoundary {
     const egg_shape &A, &B;
     const Frame &T;
     PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(A, B, T, c, s); }
+    // A minimum with g >= 0 on B's ghost line (1 + kx -> 0, behind the blunt
+    // end) may be the valley that the clamping leaves there, at 1/K^2 - 1,
+    // rather than the egg's own minimum: worth a second look.
+    // (The region 1 + kx < (1 - K)/2 lies beyond x = -a: no interior point.)
+    template <class P>
+    bool suspicious(const P &m) const { return EggB && 1.0 + B.k * m.X < 0.5 * (1.0 - B.K); }
 };
 
-// Newton from the better of two starts, given as directions (x, y) ~ (cos t, sin t).
+// A candidate start of the Newton search.
+struct Start {
+    PotentialAlong e;
+    double c, s;
+};
+
+// Newton from the best of: two cheap starts, given as directions (x, y) ~
+// (cos t, sin t), and `samples` evenly spaced boundary points (elongated or
+// high-K eggs, whose potential can have several valleys).  A result that did
+// not converge, or stopped on a ghost line, is searched again from the other
+// starts, best first (for the second look, 32 samples at least), and the
+// lowest minimum kept.
 template <class Obj>
-Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, const Settings &set, Goal goal) {
-    double c, s, c2, s2;
-    unit(x1, y1, &c, &s);
-    PotentialAlong e = obj(c, s);
-    int used = 1;
-    unit(x2, y2, &c2, &s2);
-    if (!(goal == Goal::kSign && e.g < 0.0) && (c2 != c || s2 != s)) {
-        const PotentialAlong e2 = obj(c2, s2);
-        ++used;
-        if (e2.g < e.g) {
-            e = e2;
-            c = c2;
-            s = s2;
+Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, int samples, const Settings &set,
+                    Goal goal) {
+    Start first, second;  // the best start, and the best one off the ghost lines otherwise
+    auto add = [&](double c, double s) {
+        const Start st{obj(c, s), c, s};
+        if (st.e.g < first.e.g) {
+            if (!obj.suspicious(first.e)) second = first;
+            first = st;
+        } else if (st.e.g < second.e.g && !obj.suspicious(st.e)) {
+            second = st;
         }
+    };
+    auto add_samples = [&](int n) {
+        const double h = 6.28318530717958647692 / n, ch = std::cos(h), sh = std::sin(h);
+        double sc = 1.0, ss = 0.0;
+        for (int i = 0; i < n; ++i) {
+            add(sc, ss);
+            const double t = sc * ch - ss * sh;
+            ss = ss * ch + sc * sh;
+            sc = t;
+        }
+    };
+    double c, s;
+    unit(x1, y1, &c, &s);
+    first = Start{obj(c, s), c, s};
+    second.e.g = HUGE_VAL;
+    const bool certain = goal == Goal::kSign && first.e.g < 0.0;  // already inside
+    if (!certain) {
+        unit(x2, y2, &c, &s);
+        if (c != first.c || s != first.s) add(c, s);
+        if (samples > 0) add_samples(samples);
     }
-    return newton_minimize(obj, e, c, s, set.tol, set.max_iter, goal, used);
+    Minimum m = newton_minimize(obj, first.e, first.c, first.s, set.tol, set.max_iter, goal);
+    if (m.converged && !obj.suspicious(m)) return m;
+    first.e.g = -HUGE_VAL;              // used: only `second` takes new starts now
+    if (samples < 32) add_samples(32);  // the second look: more starts
+    if (!(second.e.g < HUGE_VAL)) return m;
+    Minimum m2 = newton_minimize(obj, second.e, second.c, second.s, set.tol, set.max_iter, goal);
+    m2.evaluations += m.evaluations;
+    // A search that stopped on a ghost line has a minimum >= 1/K^2 - 1 > 0
+    // there; its exact place does not matter (no contact comes from it).
+    if (m2.g < m.g || (!m.converged && m2.converged && m2.g <= m.g)) return m2;
+    m.evaluations = m2.evaluations;
+    return m;
+}
+
+double aspect(const egg_shape &s) { return s.a > s.b ? s.a / s.b : s.b / s.a; }
+
+// Sampled starts for elongated pairs, whose potentials can have a valley at
+// each place where one egg passes the other, narrower than the two cheap
+// starts can tell apart, and for K > 0.9, whose potential is nearly flat
+// behind the flattened blunt end.  Rounder, milder pairs need none.
+inline int start_samples(const egg_shape &A, const egg_shape &B) {
+    const double r = std::fmax(aspect(A), aspect(B));
+    const int n = r <= 3.0 ? 0 : 8 * static_cast<int>(std::ceil(r));
+    return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
 }
 
 template <bool Egg1, bool Egg2>
@@ -104,16 +178,27 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     const Frame T21 = T12.inverse();
     const AlongBoundary<Egg1, Egg2> along1{s1, s2, T12};
     const AlongBoundary<Egg2, Egg1> along2{s2, s1, T21};
-    // Starts on egg 1: the point whose (ellipse) normal is along u, and the
-    // point in direction u.  On egg 2: the point "above" P1 (the same scaled
-    // angle), and the normal start towards egg 1.
-    auto search1 = [&](double ux, double uy, Goal goal) {
-        return newton_from(along1, s1.a * ux, s1.b * uy, s1.b * ux, s1.a * uy, set, goal);
+    const int samples = start_samples(s1, s2);
+    // Starts: with a hint point h, the boundary point it projects to (x = a
+    // cos t, y = b sin t / sqrt(1 + K cos t) solved for t from h's x and y:
+    // exact on the boundary, sound on the flat blunt face as K -> 1);
+    // without, the point whose (ellipse) normal is along u; and the point in
+    // direction u.
+    auto starts = [&](const egg_shape &A, const auto &along, bool hint, double hx, double hy, double ux,
+                      double uy, Goal goal) {
+        if (hint) {
+            const double L = A.kind == EGG_KIND_EGG ? std::fmax(1.0 + A.k * hx, 0.0) : 1.0;
+            return newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, samples, set, goal);
+        }
+        return newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, samples, set, goal);
     };
-    auto search2 = [&](double px, double py, double ux, double uy) {
-        return newton_from(along2, s2.b * px, s2.a * py, s2.a * ux, s2.b * uy, set, Goal::kMinimum);
+    auto search1 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
+        return starts(s1, along1, hint, hx, hy, ux, uy, goal);
     };
-    return gp_solve(s1, s2, T12, level, search1, search2);
+    auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
+        return starts(s2, along2, hint, hx, hy, ux, uy, goal);
+    };
+    return gp_solve(s1, s2, T12, level, samples > 0, search1, search2);
 }
 
 // Two circles: the particular points lie on the line of centres.
@@ -162,8 +247,6 @@ double gsl_pair_slope(const void *p, double t) {
     return gx * (q.T->r00 * cp.dx + q.T->r01 * cp.dy) + gy * (q.T->r10 * cp.dx + q.T->r11 * cp.dy);
 }
 
-double aspect(const egg_shape &s) { return s.a > s.b ? s.a / s.b : s.b / s.a; }
-
 // Grid fine enough that no two minima of the potential share a cell: finer
 // for elongated eggs and for very different sizes.
 int gsl_samples(const egg_shape &A, const egg_shape &B) {
@@ -178,9 +261,13 @@ GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Leve
     const Objective1D f1{&gsl_pair_value, &gsl_pair_slope, &ctx1};
     const Objective1D f2{&gsl_pair_value, &gsl_pair_slope, &ctx2};
     const int n = gsl_samples(s1, s2);
-    auto search1 = [&](double, double, Goal) { return gsl_minimize(f1, n, set.tol, set.max_iter); };
-    auto search2 = [&](double, double, double, double) { return gsl_minimize(f2, n, set.tol, set.max_iter); };
-    return gp_solve(s1, s2, T12, level, search1, search2);
+    auto search1 = [&](bool, double, double, double, double, Goal) {
+        return gsl_minimize(f1, n, set.tol, set.max_iter);
+    };
+    auto search2 = [&](bool, double, double, double, double, Goal) {
+        return gsl_minimize(f2, n, set.tol, set.max_iter);
+    };
+    return gp_solve(s1, s2, T12, level, false, search1, search2);
 }
 
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
@@ -302,6 +389,8 @@ struct WallHeight {
         return PotentialAlong{w0 + vx * p.x + vy * p.y, vx * p.dx + vy * p.dy, vx * p.ddx + vy * p.ddy,
                               p.x, p.y, p.dx, p.dy};
     }
+    template <class P>
+    bool suspicious(const P &) const { return false; }
 };
 
 struct GslWallCtx {
@@ -326,8 +415,9 @@ double gsl_wall_slope(const void *p, double t) {
 template <bool IsEgg>
 Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const Settings &set) {
     const WallHeight<IsEgg> h{s, vx, vy, w0};
-    // start: the ellipse's support point along -v
-    return newton_from(h, -s.a * vx, -s.b * vy, -s.a * vx, -s.b * vy, set, Goal::kMinimum);
+    // start: the ellipse's support point along -v (the height is unimodal
+    // along a convex curve: no samples needed)
+    return newton_from(h, -s.a * vx, -s.b * vy, -s.a * vx, -s.b * vy, 0, set, Goal::kMinimum);
 }
 
 }  // namespace

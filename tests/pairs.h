@@ -29,11 +29,18 @@ typedef struct test_pair {
     double delta; /* how far in (or out, near miss) from first contact */
 } test_pair;
 
-/* Random shape: K in [0, kmax] (a tenth of them exactly 0), a/b in [1, abmax],
-   size in [0.5, 2]; the pointed axis is the long one. */
-static void random_shape(test_rng *r, double kmax, double abmax, double *a, double *b, double *K) {
-    double size = rng_range(r, 0.5, 2.0), ab = rng_range(r, 1.0, abmax);
-    *K = rng_uniform(r) < 0.1 ? 0.0 : rng_range(r, 0.0, kmax);
+/* Where random pairs are drawn from: K in [kmin, kmax] (a tenth exactly 0
+   when kmin is 0), a/b in [1, abmax] (the pointed axis the long one), sizes
+   in [0.5, 2] times scale, egg 1 within offset * scale of the origin. */
+typedef struct pair_space {
+    double kmin, kmax, abmax, scale, offset;
+} pair_space;
+
+static const pair_space PAIRS_DEFAULT = {0.0, 0.99, 6.0, 1.0, 0.0};
+
+static void random_shape(test_rng *r, const pair_space *sp, double *a, double *b, double *K) {
+    double size = sp->scale * rng_range(r, 0.5, 2.0), ab = rng_range(r, 1.0, sp->abmax);
+    *K = sp->kmin == 0.0 && rng_uniform(r) < 0.1 ? 0.0 : rng_range(r, sp->kmin, sp->kmax);
     *a = size * sqrt(ab);
     *b = size / sqrt(ab);
 }
@@ -54,15 +61,15 @@ static double contact_distance(const egg_shape *s1, const egg_pose *q1, const eg
     return 0.5 * (lo + hi);
 }
 
-static void random_pair(test_rng *r, int regime, double kmax, double abmax, double offset, test_pair *p) {
+static void random_pair(test_rng *r, int regime, const pair_space *sp, test_pair *p) {
     egg_shape s1, s2;
     double phi = rng_range(r, 0.0, 6.283185307179586), ux = cos(phi), uy = sin(phi), d, bmin;
-    random_shape(r, kmax, abmax, &p->a1, &p->b1, &p->K1);
-    random_shape(r, kmax, abmax, &p->a2, &p->b2, &p->K2);
+    random_shape(r, sp, &p->a1, &p->b1, &p->K1);
+    random_shape(r, sp, &p->a2, &p->b2, &p->K2);
     egg_shape_init(&s1, p->a1, p->b1, p->K1);
     egg_shape_init(&s2, p->a2, p->b2, p->K2);
-    p->q1.x = offset * rng_range(r, -1.0, 1.0);
-    p->q1.y = offset * rng_range(r, -1.0, 1.0);
+    p->q1.x = sp->offset * sp->scale * rng_range(r, 0.5, 1.0);
+    p->q1.y = -sp->offset * sp->scale * rng_range(r, 0.5, 1.0);
     p->q1.theta = rng_range(r, -3.2, 3.2);
     p->q2.theta = rng_range(r, -3.2, 3.2);
     d = contact_distance(&s1, &p->q1, &s2, p->q2, ux, uy);

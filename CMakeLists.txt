@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.16)
+
+# The version has one source: the EGG_VERSION_* lines of the public header.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/eggcontact.h" _egg_version_lines
+     REGEX "^#define EGG_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+")
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX REPLACE ".*EGG_VERSION_${_part} +([0-9]+).*" "\\1" EGG_VERSION_${_part} "${_egg_version_lines}")
+endforeach()
+
+project(eggcontact
+        VERSION ${EGG_VERSION_MAJOR}.${EGG_VERSION_MINOR}.${EGG_VERSION_PATCH}
+        DESCRIPTION "Contact detection between 2-D egg-shaped particles (geometric potential method)"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(GSL REQUIRED)
+
+set(EGG_SOURCES src/api.cpp src/geometry.cpp src/gsl_solver.cpp src/query.cpp)
+
+# One set of objects, position independent, for both the shared and the static library.
+add_library(eggcontact_objects OBJECT ${EGG_SOURCES})
+set_target_properties(eggcontact_objects PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(eggcontact_objects PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_compile_options(eggcontact_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra)
+target_link_libraries(eggcontact_objects PRIVATE GSL::gsl)
+
+add_library(eggcontact SHARED $<TARGET_OBJECTS:eggcontact_objects>)
+set_target_properties(eggcontact PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} LINKER_LANGUAGE CXX)
+target_include_directories(eggcontact PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(eggcontact PRIVATE GSL::gsl m)
+
+add_library(eggcontact_static STATIC $<TARGET_OBJECTS:eggcontact_objects>)
+set_target_properties(eggcontact_static PROPERTIES OUTPUT_NAME eggcontact LINKER_LANGUAGE CXX)
+target_include_directories(eggcontact_static PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(eggcontact_static PUBLIC GSL::gsl m)
+
+add_library(eggcontact::eggcontact ALIAS eggcontact)
+
+install(TARGETS eggcontact eggcontact_static
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES include/eggcontact.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+add_subdirectory(examples)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

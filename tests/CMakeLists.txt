@@ -1,0 +1,48 @@
+# CMocka: its CMake package changed across versions (a cmocka::cmocka target
+# in newer ones, CMOCKA_LIBRARIES / CMOCKA_INCLUDE_DIR in 1.1.5, Debian 12's),
+# and some installs have only the pkg-config file.
+find_package(cmocka CONFIG QUIET)
+if(TARGET cmocka::cmocka)
+  set(EGG_CMOCKA cmocka::cmocka)
+elseif(CMOCKA_LIBRARIES)
+  add_library(egg_cmocka INTERFACE)
+  target_include_directories(egg_cmocka INTERFACE ${CMOCKA_INCLUDE_DIR})
+  target_link_libraries(egg_cmocka INTERFACE ${CMOCKA_LIBRARIES})
+  set(EGG_CMOCKA egg_cmocka)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+  set(EGG_CMOCKA PkgConfig::CMOCKA)
+endif()
+
+add_library(egg_reference STATIC reference.c)
+target_link_libraries(egg_reference PUBLIC m)
+
+function(egg_cmocka_test name)
+  add_executable(${name} ${name}.c)
+  set_target_properties(${name} PROPERTIES C_STANDARD 99)
+  target_link_libraries(${name} PRIVATE eggcontact egg_reference ${EGG_CMOCKA} m)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+egg_cmocka_test(test_shapes)
+egg_cmocka_test(test_contact)
+egg_cmocka_test(test_wall)
+egg_cmocka_test(test_solvers)
+
+# The public header is plain C89 and also C++.
+add_library(test_header_c89 OBJECT header_c89.c)
+set_target_properties(test_header_c89 PROPERTIES C_STANDARD 90 C_EXTENSIONS OFF)
+target_compile_options(test_header_c89 PRIVATE -std=c89 -pedantic -Wall -Wextra -Werror)
+target_include_directories(test_header_c89 PRIVATE ${PROJECT_SOURCE_DIR}/include)
+add_library(test_header_cxx OBJECT header_cxx.cpp)
+target_compile_options(test_header_cxx PRIVATE -pedantic -Wall -Wextra -Werror)
+target_include_directories(test_header_cxx PRIVATE ${PROJECT_SOURCE_DIR}/include)
+# Registered as tests so that a header that stops compiling fails `ctest`
+# (not only the build): each test recompiles its file from scratch.
+add_test(NAME header_c89
+         COMMAND ${CMAKE_C_COMPILER} -std=c89 -pedantic -Wall -Wextra -Werror
+                 -I${PROJECT_SOURCE_DIR}/include -fsyntax-only ${CMAKE_CURRENT_SOURCE_DIR}/header_c89.c)
+add_test(NAME header_cxx
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++98 -pedantic -Wall -Wextra -Werror
+                 -I${PROJECT_SOURCE_DIR}/include -fsyntax-only ${CMAKE_CURRENT_SOURCE_DIR}/header_cxx.cpp)

@@ -1,0 +1,402 @@
+/* The GP pair contact against the independent brute-force reference, its
+ * symmetries, the ghost zones, the pre-check, known answers, bad input. */
+#include "common.h"
+
+#include <stdlib.h>
+
+static void run_space(const pair_space *sp, int n, unsigned long long seed, const char *what) {
+    test_rng r;
+    accuracy acc;
+    int i;
+    r.s = seed;
+    memset(&acc, 0, sizeof acc);
+    for (i = 0; i < n; ++i) {
+        test_pair p;
+        random_pair(&r, i % 3, sp, &p);
+        check_against_reference(&p, NULL, &acc);
+    }
+    assert_accuracy(&acc, what);
+}
+
+/* 2100 pairs: K in [0, 0.99], a/b in [1, 6], light, moderate, near miss. */
+static void test_random_pairs(void **state) {
+    (void)state;
+    run_space(&PAIRS_DEFAULT, 2100, 1, "random pairs");
+}
+
+static void test_elongated(void **state) {
+    pair_space sp = {0.0, 0.99, 20.0, 1.0, 0.0};
+    (void)state;
+    run_space(&sp, 240, 2, "a/b up to 20");
+}
+
+static void test_extreme_k(void **state) {
+    pair_space hi = {0.99, 0.9999, 4.0, 1.0, 0.0}, lo = {1e-12, 1e-6, 4.0, 1.0, 0.0};
+    (void)state;
+    run_space(&hi, 240, 3, "K in [0.99, 0.9999]");
+    run_space(&lo, 120, 4, "K in [1e-12, 1e-6]");
+}
+
+static void test_sizes_and_far_from_origin(void **state) {
+    pair_space tiny = {0.0, 0.95, 6.0, 1e-6, 0.0}, big = {0.0, 0.95, 6.0, 1e3, 0.0};
+    pair_space far = {0.0, 0.95, 6.0, 1.0, 1e6}, far_tiny = {0.0, 0.95, 4.0, 1e-6, 1e6};
+    (void)state;
+    run_space(&tiny, 150, 5, "sizes ~1e-6");
+    run_space(&big, 150, 6, "sizes ~1e3");
+    run_space(&far, 150, 7, "1e6 sizes from the origin");
+    run_space(&far_tiny, 90, 8, "sizes ~1e-6, 1e6 sizes from the origin");
+}
+
+/* Swapping the eggs gives the same overlap, P1 and P2 exchanged, the normal reversed. */
+static void test_swap_symmetry(void **state) {
+    test_rng r = {11};
+    int i, touching = 0;
+    (void)state;
+    for (i = 0; i < 600; ++i) {
+        test_pair p;
+        egg_shape s1, s2;
+        egg_contact c12, c21;
+        double amax, bmin;
+        random_pair(&r, i % 3, &PAIRS_DEFAULT, &p);
+        make_shapes(&p, &s1, &s2);
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &c12), EGG_OK);
+        assert_int_equal(egg_contact_query(&s2, &p.q2, &s1, &p.q1, NULL, &c21), EGG_OK);
+        assert_int_equal(c12.touching, c21.touching);
+        if (!c12.touching) continue;
+        touching++;
+        amax = fmax(p.a1, p.a2);
+        bmin = fmin(p.b1, p.b2);
+        assert_true(fabs(c12.overlap - c21.overlap) <= 1e-11 * bmin);
+        assert_true(hypot(c12.p1[0] - c21.p2[0], c12.p1[1] - c21.p2[1]) <= 1e-10 * amax);
+        assert_true(hypot(c12.p2[0] - c21.p1[0], c12.p2[1] - c21.p1[1]) <= 1e-10 * amax);
+        assert_true(hypot(c12.normal[0] + c21.normal[0], c12.normal[1] + c21.normal[1]) <= 1e-6);
+    }
+    assert_true(touching > 300);
+}
+
+/* Moving and turning the whole pair moves and turns the answer with it. */
+static void test_rigid_motion_invariance(void **state) {
+    test_rng r = {12};
+    int i;
+    (void)state;
+    for (i = 0; i < 600; ++i) {
+        test_pair p, m;
+        egg_shape s1, s2;
+        egg_contact c, cm;
+        double al = rng_range(&r, -3.0, 3.0), ca = cos(al), sa = sin(al);
+        double tx = rng_range(&r, -50.0, 50.0), ty = rng_range(&r, -50.0, 50.0), px, py, nx, ny, amax;
+        random_pair(&r, i % 3, &PAIRS_DEFAULT, &p);
+        make_shapes(&p, &s1, &s2);
+        m = p;
+        m.q1.x = ca * p.q1.x - sa * p.q1.y + tx;
+        m.q1.y = sa * p.q1.x + ca * p.q1.y + ty;
+        m.q2.x = ca * p.q2.x - sa * p.q2.y + tx;
+        m.q2.y = sa * p.q2.x + ca * p.q2.y + ty;
+        m.q1.theta += al;
+        m.q2.theta += al;
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &c), EGG_OK);
+        assert_int_equal(egg_contact_query(&s1, &m.q1, &s2, &m.q2, NULL, &cm), EGG_OK);
+        if (c.touching != cm.touching) {
+            /* only a pair that grazes within rounding may flip */
+            assert_true(fabs(p.delta) < 1e-5 * fmin(p.b1, p.b2));
+            continue;
+        }
+        if (!c.touching) continue;
+        amax = fmax(p.a1, p.a2);
+        px = ca * c.point[0] - sa * c.point[1] + tx;
+        py = sa * c.point[0] + ca * c.point[1] + ty;
+        nx = ca * c.normal[0] - sa * c.normal[1];
+        ny = sa * c.normal[0] + ca * c.normal[1];
+        assert_true(fabs(c.overlap - cm.overlap) <= 1e-10 * fmin(p.b1, p.b2) + 1e-9 * c.overlap);
+        assert_true(hypot(px - cm.point[0], py - cm.point[1]) <= 1e-9 * amax);
+        assert_true(hypot(nx - cm.normal[0], ny - cm.normal[1]) <= 1e-5);
+    }
+}
+
+/* Egg 2 reaches into egg 1's ghost zone (behind the blunt end, where the
+   cubic potential is negative far from the egg) without touching egg 1. */
+static void test_ghost_zone(void **state) {
+    test_rng r = {13};
+    int tried = 0, kept = 0, past_precheck = 0;
+    egg_options gsl, checked;
+    (void)state;
+    egg_options_default(&gsl);
+    gsl.solver = EGG_SOLVER_GSL;
+    egg_options_default(&checked);
+    checked.solver = EGG_SOLVER_CHECKED;
+    while (past_precheck < 120) {
+        double a1 = 1.0, b1 = rng_range(&r, 0.4, 1.0), K1 = rng_range(&r, 0.5, 0.99);
+        double a2 = rng_range(&r, 0.5, 3.0), b2 = a2 / rng_range(&r, 1.0, 4.0), K2 = rng_range(&r, 0.0, 0.99);
+        double xg = -a1 / K1 - rng_range(&r, 0.02, 0.4), L = 1.0 + K1 * xg / a1, yg, f;
+        egg_shape s1, s2;
+        egg_pose q1 = {0.0, 0.0, 0.0}, q2;
+        egg_contact c;
+        ref_egg e1, e2;
+        ref_contact rc;
+        int t, i, ghost_hit = 0;
+        tried++;
+        assert_true(tried < 100000);
+        /* a point of the ghost zone: f1 < 0 with 1 + k x < 0 */
+        yg = b1 * sqrt((xg * xg / (a1 * a1) - 1.0) / -L) * rng_range(&r, 1.02, 1.5) * (rng_uniform(&r) < 0.5 ? -1 : 1);
+        f = xg * xg / (a1 * a1) + yg * yg / (b1 * b1) * L - 1.0;
+        assert_true(f < 0.0);
+        assert_int_equal(egg_shape_init(&s1, a1, b1, K1), EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, a2, b2, K2), EGG_OK);
+        /* egg 2 placed so that its boundary passes through that point */
+        q2.theta = rng_range(&r, -3.2, 3.2);
+        {
+            double t2 = rng_range(&r, 0.0, 6.283185307179586), lx, ly;
+            lx = a2 * cos(t2) - s2.xc;
+            ly = b2 * sin(t2) / sqrt(1.0 + K2 * cos(t2));
+            q2.x = (xg - s1.xc) - (cos(q2.theta) * lx - sin(q2.theta) * ly);
+            q2.y = yg - (sin(q2.theta) * lx + cos(q2.theta) * ly);
+        }
+        ref_make(&e1, a1, b1, K1, q1.x, q1.y, q1.theta);
+        ref_make(&e2, a2, b2, K2, q2.x, q2.y, q2.theta);
+        ref_gp(&e1, &e2, &rc);
+        if (rc.touching) continue; /* it reached the egg itself: not a ghost case */
+        /* confirm that egg 2's boundary really has unclamped f1 < 0 points */
+        for (i = 0; i < 2000 && !ghost_hit; ++i) {
+            double t2 = i * 6.283185307179586 / 2000, lx = a2 * cos(t2) - s2.xc;
+            double ly = b2 * sin(t2) / sqrt(1.0 + K2 * cos(t2));
+            double gx = cos(q2.theta) * lx - sin(q2.theta) * ly + q2.x + s1.xc;
+            double gy = sin(q2.theta) * lx + cos(q2.theta) * ly + q2.y;
+            double LL = 1.0 + K1 * gx / a1;
+            ghost_hit = LL < 0 && gx * gx / (a1 * a1) + gy * gy / (b1 * b1) * LL - 1.0 < 0;
+        }
+        if (!ghost_hit) continue;
+        kept++;
+        past_precheck += egg_precheck(&s1, &q1, &s2, &q2); /* these exercise the solver */
+        assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+        assert_int_equal(egg_contact_query(&s2, &q2, &s1, &q1, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+        assert_int_equal(egg_touching(&s1, &q1, &s2, &q2, NULL, &t), EGG_OK);
+        assert_int_equal(t, 0);
+        assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, &gsl, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+        assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, &checked, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+    }
+    print_message("ghost zone: %d pairs (of %d tried), %d past the pre-check, none touching\n", kept, tried,
+                  past_precheck);
+}
+
+/* egg_touching and egg_precheck agree with the full query; no pre-check false negative. */
+static void test_touching_and_precheck(void **state) {
+    test_rng r = {14};
+    int i, touching = 0;
+    (void)state;
+    for (i = 0; i < 3000; ++i) {
+        test_pair p;
+        egg_shape s1, s2;
+        egg_contact c;
+        int t = -1;
+        random_pair(&r, i % 3, &PAIRS_DEFAULT, &p);
+        make_shapes(&p, &s1, &s2);
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &c), EGG_OK);
+        assert_int_equal(egg_touching(&s1, &p.q1, &s2, &p.q2, NULL, &t), EGG_OK);
+        assert_int_equal(t, c.touching);
+        if (c.touching) {
+            touching++;
+            assert_int_equal(egg_precheck(&s1, &p.q1, &s2, &p.q2), 1);
+        }
+    }
+    assert_true(touching > 1500);
+    /* eggs just beyond the sum of their bounding radii: certainly apart */
+    {
+        egg_shape s1, s2;
+        egg_pose q1 = {3.0, -2.0, 0.4}, q2;
+        egg_contact c;
+        assert_int_equal(egg_shape_init(&s1, 1.5, 0.6, 0.8), EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, 0.7, 0.9, 0.4), EGG_OK);
+        q2.x = q1.x + (s1.rbound + s2.rbound) * 1.000001;
+        q2.y = q1.y;
+        q2.theta = 2.0;
+        assert_int_equal(egg_precheck(&s1, &q1, &s2, &q2), 0);
+        assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+        q2.x = q1.x + (s1.rbound + s2.rbound) * 0.999999;
+        assert_int_equal(egg_precheck(&s1, &q1, &s2, &q2), 1);
+    }
+}
+
+/* Exactly known answers. */
+static void test_known_answers(void **state) {
+    egg_shape c1, c2, e, el;
+    egg_pose q1 = {1.0, 2.0, 0.3}, q2 = {1.0 + 2.5 * 0.6, 2.0 + 2.5 * 0.8, -1.0}, qa, qb;
+    egg_contact c;
+    (void)state;
+    /* circles: overlap r1 + r2 - d on the line of centres */
+    assert_int_equal(egg_shape_init(&c1, 1.0, 1.0, 0.0), EGG_OK);
+    assert_int_equal(egg_shape_init(&c2, 1.6, 1.6, 0.0), EGG_OK);
+    assert_int_equal(egg_contact_query(&c1, &q1, &c2, &q2, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(c.overlap - 0.1) < 1e-14);
+    assert_true(fabs(c.normal[0] - 0.6) < 1e-14 && fabs(c.normal[1] - 0.8) < 1e-14);
+    assert_true(fabs(c.point[0] - (1.0 + 0.95 * 0.6)) < 1e-14 && fabs(c.point[1] - (2.0 + 0.95 * 0.8)) < 1e-14);
+    /* tip to tip along the x axis: two equal eggs, pointed ends facing */
+    assert_int_equal(egg_shape_init(&e, 1.2, 0.5, 0.7), EGG_OK);
+    qa.x = 0.0; qa.y = 0.0; qa.theta = 0.0;
+    qb.x = 2.0 * (1.2 - e.xc) - 0.01; qb.y = 0.0; qb.theta = TEST_PI;
+    assert_int_equal(egg_contact_query(&e, &qa, &e, &qb, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(c.overlap - 0.01) < 1e-13);
+    assert_true(fabs(c.normal[0] - 1.0) < 1e-12 && fabs(c.normal[1]) < 1e-12);
+    assert_true(fabs(c.point[0] - 0.5 * qb.x) < 1e-13 && fabs(c.point[1]) < 1e-13);
+    assert_true(fabs(c.p1[0] - (1.2 - e.xc)) < 1e-13);
+    /* blunt to blunt, apart by 1e-9 */
+    qa.theta = TEST_PI;
+    qb.theta = 0.0;
+    qb.x = 2.0 * (1.2 + e.xc) + 1e-9;
+    assert_int_equal(egg_contact_query(&e, &qa, &e, &qb, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 0);
+    assert_true(c.overlap == 0.0 && c.normal[0] == 0.0 && c.p1[0] == 0.0);
+    /* ellipses side by side along y: overlap 2b - d */
+    assert_int_equal(egg_shape_init(&el, 2.0, 0.5, 0.0), EGG_OK);
+    qa.x = 5.0; qa.y = 5.0; qa.theta = 0.0;
+    qb.x = 5.0; qb.y = 5.0 + 0.999; qb.theta = TEST_PI;
+    assert_int_equal(egg_contact_query(&el, &qa, &el, &qb, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(c.overlap - 0.001) < 1e-13);
+    assert_true(fabs(c.normal[1] - 1.0) < 1e-12);
+    /* the same set: touching, overlap 0 */
+    assert_int_equal(egg_contact_query(&e, &q1, &e, &q1, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(c.overlap == 0.0 && all_finite(&c));
+    assert_true(fabs(hypot(c.normal[0], c.normal[1]) - 1.0) < 1e-15);
+    /* one egg inside the other, both ways round */
+    {
+        egg_shape small, big;
+        egg_pose qs = {0.1, 0.05, 1.0}, qbig = {0.0, 0.0, 0.2};
+        int t;
+        assert_int_equal(egg_shape_init(&small, 0.2, 0.1, 0.5), EGG_OK);
+        assert_int_equal(egg_shape_init(&big, 2.0, 1.5, 0.6), EGG_OK);
+        assert_int_equal(egg_contact_query(&small, &qs, &big, &qbig, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 1);
+        assert_true(all_finite(&c) && c.overlap > 0.0);
+        assert_int_equal(egg_contact_query(&big, &qbig, &small, &qs, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 1);
+        assert_int_equal(egg_touching(&big, &qbig, &small, &qs, NULL, &t), EGG_OK);
+        assert_int_equal(t, 1);
+        assert_int_equal(egg_touching(&small, &qs, &big, &qbig, NULL, &t), EGG_OK);
+        assert_int_equal(t, 1);
+    }
+}
+
+/* As the overlap goes to zero the normal has a limit (a constant of the
+   configuration, not the common normal) and stays a unit vector. */
+static void test_normal_as_overlap_vanishes(void **state) {
+    egg_shape s1, s2;
+    egg_pose q1 = {0.0, 0.0, 0.3}, q2 = {0.0, 0.0, 2.1};
+    egg_contact c, prev;
+    double ux = cos(0.9), uy = sin(0.9), d, h;
+    int k;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s1, 1.5, 0.6, 0.7), EGG_OK);
+    assert_int_equal(egg_shape_init(&s2, 1.0, 0.8, 0.4), EGG_OK);
+    d = contact_distance(&s1, &q1, &s2, q2, ux, uy);
+    memset(&prev, 0, sizeof prev);
+    for (k = 2; k <= 13; ++k) {
+        h = pow(10.0, -k);
+        q2.x = (d - h) * ux;
+        q2.y = (d - h) * uy;
+        assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 1);
+        assert_true(all_finite(&c));
+        assert_true(fabs(hypot(c.normal[0], c.normal[1]) - 1.0) < 1e-14);
+        if (k > 2) { /* settles: the change shrinks with the overlap */
+            double turn = hypot(c.normal[0] - prev.normal[0], c.normal[1] - prev.normal[1]);
+            assert_true(turn < 20.0 * pow(10.0, -k + 1) + 2e-6);
+        }
+        prev = c;
+    }
+}
+
+static void test_bad_input(void **state) {
+    egg_shape s, zero, junk, edited;
+    egg_pose q = {0.0, 0.0, 0.0}, q2 = {0.5, 0.0, 0.0}, qnan = {NAN, 0.0, 0.0}, qinf = {0.0, INFINITY, 0.0};
+    egg_pose qtheta = {0.0, 0.0, NAN};
+    egg_options o;
+    egg_contact c;
+    int t, k;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s, 1.0, 0.5, 0.3), EGG_OK);
+    memset(&zero, 0, sizeof zero);
+    memset(&junk, 0xA5, sizeof junk);
+    edited = s;
+    edited.a = 2.0;
+    {
+        const egg_shape *bad[] = {NULL, &zero, &junk, &edited};
+        for (k = 0; k < 4; ++k) {
+            c.touching = 7;
+            assert_int_equal(egg_contact_query(bad[k], &q, &s, &q2, NULL, &c), EGG_EINVAL);
+            assert_int_equal(c.status, EGG_EINVAL);
+            assert_int_equal(c.touching, 0);
+            assert_int_equal(egg_contact_query(&s, &q, bad[k], &q2, NULL, &c), EGG_EINVAL);
+            assert_int_equal(egg_touching(bad[k], &q, &s, &q2, NULL, &t), EGG_EINVAL);
+            assert_int_equal(egg_touching(&s, &q, bad[k], &q2, NULL, &t), EGG_EINVAL);
+            if (k < 3) { /* the pre-check answers 1 ("may touch") on shapes never made */
+                egg_pose far = {100.0, 0.0, 0.0};
+                assert_int_equal(egg_precheck(bad[k], &q, &s, &far), 1);
+                assert_int_equal(egg_precheck(&s, &q, bad[k], &far), 1);
+            }
+        }
+    }
+    /* NULL and non-finite poses, NULL outputs */
+    assert_int_equal(egg_contact_query(&s, NULL, &s, &q2, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_contact_query(&s, &q, &s, NULL, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_contact_query(&s, &q, &s, &q2, NULL, NULL), EGG_EINVAL);
+    assert_int_equal(egg_contact_query(&s, &qnan, &s, &q2, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_contact_query(&s, &q, &s, &qinf, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_contact_query(&s, &q, &s, &qtheta, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_touching(&s, &q, &s, &q2, NULL, NULL), EGG_EINVAL);
+    assert_int_equal(egg_touching(&s, &qnan, &s, &q2, NULL, &t), EGG_EINVAL);
+    assert_int_equal(egg_precheck(NULL, &q, &s, &q2), 1);
+    assert_int_equal(egg_precheck(&s, NULL, &s, &q2), 1);
+    assert_int_equal(egg_precheck(&s, &qnan, &s, &q2), 1);
+    assert_int_equal(egg_precheck(&s, &q, &s, &qinf), 1);
+    /* bad options */
+    for (k = 0; k < 7; ++k) {
+        egg_options_default(&o);
+        if (k == 0) o.solver = 3;
+        if (k == 1) o.solver = -1;
+        if (k == 2) o.max_iter = 0;
+        if (k == 3) o.tol = 0.0;
+        if (k == 4) o.tol = NAN;
+        if (k == 5) o.check_tol = -1.0;
+        if (k == 6) o.tol = INFINITY;
+        assert_int_equal(egg_contact_query(&s, &q, &s, &q2, &o, &c), EGG_EINVAL);
+        assert_int_equal(egg_touching(&s, &q, &s, &q2, &o, &t), EGG_EINVAL);
+    }
+    /* huge but finite coordinates: apart, not an error and not a NaN */
+    {
+        egg_pose h1 = {1e308, -1e308, 1e300}, h2 = {-1e308, 1e308, -1e300};
+        assert_int_equal(egg_contact_query(&s, &h1, &s, &h2, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+        /* (the pre-check may answer 1 there: the distance overflows) */
+    }
+    /* every status has a text */
+    for (k = -1; k <= 5; ++k) assert_non_null(egg_strerror(k));
+    assert_true(strstr(egg_strerror(EGG_EINVAL), "invalid") != NULL);
+    assert_true(strcmp(egg_strerror(EGG_OK), egg_strerror(EGG_EINVAL)) != 0);
+    assert_true(strlen(egg_version_string()) >= 5);
+    egg_options_default(NULL); /* harmless */
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_known_answers),
+        cmocka_unit_test(test_random_pairs),
+        cmocka_unit_test(test_elongated),
+        cmocka_unit_test(test_extreme_k),
+        cmocka_unit_test(test_sizes_and_far_from_origin),
+        cmocka_unit_test(test_swap_symmetry),
+        cmocka_unit_test(test_rigid_motion_invariance),
+        cmocka_unit_test(test_ghost_zone),
+        cmocka_unit_test(test_touching_and_precheck),
+        cmocka_unit_test(test_normal_as_overlap_vanishes),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
