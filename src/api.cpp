@@ -16,11 +16,15 @@ bool finite_pose(const egg_pose *q) {
 
 bool finite2(const double *v) { return v != nullptr && std::isfinite(v[0]) && std::isfinite(v[1]); }
 
+// The settings of egg_options_default.
+constexpr egg::Settings kDefaults{EGG_SOLVER_NEWTON, 50, 1e-8, 1e-6};
+
 // NULL means the defaults; anything else must be a valid setting.
 bool read_options(const egg_options *o, egg::Settings *set) {
-    egg_options d;
-    egg_options_default(&d);
-    if (o == nullptr) o = &d;
+    if (o == nullptr) {
+        *set = kDefaults;
+        return true;
+    }
     if (o->solver != EGG_SOLVER_NEWTON && o->solver != EGG_SOLVER_GSL && o->solver != EGG_SOLVER_CHECKED)
         return false;
     if (o->max_iter < 1 || !(o->tol > 0.0) || !std::isfinite(o->tol) || !(o->check_tol >= 0.0) ||
@@ -55,10 +59,10 @@ int egg_shape_metrics(const egg_shape *s, egg_metrics *m) {
 void egg_options_default(egg_options *o) {
     if (o == nullptr) return;
     *o = egg_options{};
-    o->solver = EGG_SOLVER_NEWTON;
-    o->max_iter = 50;
-    o->tol = 1e-8;
-    o->check_tol = 1e-6;
+    o->solver = kDefaults.solver;
+    o->max_iter = kDefaults.max_iter;
+    o->tol = kDefaults.tol;
+    o->check_tol = kDefaults.check_tol;
 }
 
 int egg_precheck(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2) {

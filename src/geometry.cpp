@@ -170,11 +170,12 @@ double bounding_radius(const egg_shape &sh) {
 }
 
 unsigned int shape_fingerprint(const egg_shape &sh) {
-    // FNV-1a over the words egg_shape_init wrote, folded to 32 bits.
-    const double f[] = {sh.a, sh.b, sh.K, sh.k, sh.inv_a2, sh.inv_b2, sh.xc, sh.rbound, sh.rmax};
-    std::uint64_t h = 1469598103934665603ull ^ static_cast<std::uint64_t>(sh.kind);
-    for (double x : f) h = (h ^ bits(x)) * 1099511628211ull;
-    return static_cast<unsigned int>((h >> 32) ^ h) ^ 0x9e3779b9u;
+    // The inputs and the two fields the pre-check and poses rest on, mixed by
+    // independent multiplications (cheap on every query), folded to 32 bits.
+    const std::uint64_t h = bits(sh.a) * 0x9e3779b97f4a7c15ull ^ bits(sh.b) * 0xc2b2ae3d27d4eb4full ^
+                            bits(sh.K) * 0x165667b19e3779f9ull ^ bits(sh.xc) * 0xd6e8feb86659fd93ull ^
+                            bits(sh.rbound) * 0xff51afd7ed558ccdull ^ static_cast<std::uint64_t>(sh.kind);
+    return static_cast<unsigned int>(h >> 32) ^ static_cast<unsigned int>(h) ^ 0x2545f491u;
 }
 
 int fill_shape(egg_shape *sh, double a, double b, double K) {

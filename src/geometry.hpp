@@ -9,6 +9,12 @@
 
 namespace egg {
 
+// std::fmax / std::hypot are library calls (NaN and overflow care that the
+// validated inputs do not need); these inline to one or two instructions.
+inline double max2(double a, double b) { return a > b ? a : b; }
+inline double min2(double a, double b) { return a < b ? a : b; }
+inline double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
+
 // Point of the boundary x = a cos t, y = b sin t / sqrt(1 + K cos t) and its
 // first two derivatives in t, at (c, s) = (cos t, sin t).
 struct CurvePoint {
@@ -18,11 +24,14 @@ struct CurvePoint {
 // The egg's boundary point, given e = 1 + cos t separately: callers that know
 // t take e from the half angle, which keeps D = (1 - K) + K e and
 // y' = b N / D^3/2 accurate at the blunt end as K -> 1.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 inline CurvePoint egg_curve_point(const egg_shape &sh, double c, double s, double e) {
     const double K = sh.K, q = 1.0 - K;
     // On the curve D >= 1 - K; the clamp keeps a (c, s) that rounding moved
     // off the unit circle from reaching sqrt of a negative number.
-    const double D = std::fmax(q + K * e, q);
+    const double D = max2(q + K * e, q);
     const double rs = 1.0 / std::sqrt(D);  // D^-1/2
     const double rD = rs * rs;             // D^-1
     const double N = q * c + 0.5 * K * e * e;  // = c + (K/2)(1 + c^2), no cancellation
@@ -57,7 +66,7 @@ inline CurvePoint curve_point(const egg_shape &sh, double c, double s) {
 // Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (NOTES.md): equal
 // to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
 inline double potential(const egg_shape &sh, double x, double y) {
-    const double L = std::fmax(1.0 + sh.k * x, 0.0);
+    const double L = max2(1.0 + sh.k * x, 0.0);
     return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
 }
 

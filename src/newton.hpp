@@ -92,7 +92,7 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
                 return m;
             }
         }
-        radius = std::fmin(kMaxStep, 2.0 * std::fabs(d));
+        radius = min2(kMaxStep, 2.0 * std::fabs(d));
         c = ct;
         s = st;
         e = t;

@@ -41,8 +41,15 @@ struct PotentialAlong {
     double X1, Y1;     // its derivative in t
 };
 
+#if defined(__GNUC__)
+#define EGG_INLINE inline __attribute__((always_inline))
+#else
+#define EGG_INLINE inline
+#endif
+
+// The hot function of the library: inlined into the Newton loop.
 template <bool EggA, bool EggB>
-inline PotentialAlong potential_along(const egg_shape &A, const egg_shape &B, const Frame &T, double c,
+EGG_INLINE PotentialAlong potential_along(const egg_shape &A, const egg_shape &B, const Frame &T, double c,
                                       double s) {
     const CurvePoint p = curve_point<EggA>(A, c, s);
     PotentialAlong r;

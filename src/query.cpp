@@ -6,6 +6,7 @@
 
 #include "gsl_solver.hpp"
 #include "newton.hpp"
+#include "sincos.hpp"
 
 #include <cmath>
 
@@ -93,7 +94,9 @@ template <bool EggA, bool EggB>
 struct AlongBoundary {
     const egg_shape &A, &B;
     const Frame &T;
-    PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(A, B, T, c, s); }
+    EGG_INLINE PotentialAlong operator()(double c, double s) const {
+        return potential_along<EggA, EggB>(A, B, T, c, s);
+    }
     // A minimum with g >= 0 on B's ghost line (1 + kx -> 0, behind the blunt
     // end) may be the valley that the clamping leaves there, at 1/K^2 - 1,
     // rather than the egg's own minimum: worth a second look.
@@ -141,8 +144,12 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     unit(x1, y1, &c, &s);
     first = Start{obj(c, s), c, s};
     second.e.g = HUGE_VAL;
-    const bool certain = goal == Goal::kSign && first.e.g < 0.0;  // already inside
-    if (!certain) {
+    // A first start already inside the other egg is in the basin of the
+    // overlap (a light overlap has one), and one from which Newton takes a
+    // short step towards a minimum is near one: the other starts are for the
+    // rest, and for pairs with several valleys.
+    const bool near_min = first.e.g2 > 0.0 && std::fabs(first.e.g1) < 0.25 * first.e.g2;
+    if (!(first.e.g < 0.0 || near_min) || samples > 0) {
         unit(x2, y2, &c, &s);
         if (c != first.c || s != first.s) add(c, s);
         if (samples > 0) add_samples(samples);
@@ -187,7 +194,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     auto starts = [&](const egg_shape &A, const auto &along, bool hint, double hx, double hy, double ux,
                       double uy, Goal goal) {
         if (hint) {
-            const double L = A.kind == EGG_KIND_EGG ? std::fmax(1.0 + A.k * hx, 0.0) : 1.0;
+            const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.k * hx, 0.0) : 1.0;
             return newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, samples, set, goal);
         }
         return newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, samples, set, goal);
@@ -205,7 +212,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
 GpResult circles_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
     GpResult r{};
     r.converged = true;
-    const double d = std::hypot(T12.ox, T12.oy);  // egg 1's centre in egg 2's frame
+    const double d = norm2(T12.ox, T12.oy);  // egg 1's centre in egg 2's frame
     double ux, uy;
     unit(-T12.ox, -T12.oy, &ux, &uy);  // from 1 to 2
     r.touching = d < s1.a + s2.a;
@@ -294,8 +301,9 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
     *out = egg_contact{};
     const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rbound + s2.rbound;
     if (dx * dx + dy * dy > rs * rs * (1.0 + 1e-12)) return EGG_OK;  // apart: nothing to solve
-    const double c1 = std::cos(q1.theta), sn1 = std::sin(q1.theta);
-    const double c2 = std::cos(q2.theta), sn2 = std::sin(q2.theta);
+    double c1, sn1, c2, sn2;
+    sincos_angle(q1.theta, &c1, &sn1);
+    sincos_angle(q2.theta, &c2, &sn2);
     const Frame T12 = frame_between(s1, q1, c1, sn1, s2, q2, c2, sn2);
 
     if (same_set(s1, s2, T12)) {
@@ -321,9 +329,9 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
     if (set.solver == EGG_SOLVER_CHECKED) {
         const GpResult g = solve(T12, EGG_SOLVER_GSL);
         evaluations += g.evaluations;
-        const double ov_n = std::hypot(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching;
-        const double ov_g = std::hypot(g.p1x - g.p2x, g.p1y - g.p2y) * g.touching;
-        const double scale = std::fmin(s1.b, s2.b);
+        const double ov_n = norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching;
+        const double ov_g = norm2(g.p1x - g.p2x, g.p1y - g.p2y) * g.touching;
+        const double scale = min2(s1.b, s2.b);
         if (r.touching != g.touching || std::fabs(ov_n - ov_g) > set.check_tol * scale) status = EGG_EMISMATCH;
     }
     out->touching = r.touching;
@@ -332,13 +340,13 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
     if (!r.touching || level == Level::kTouching) return status;
 
     double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y;
-    const double h = std::hypot(nx, ny);
+    const double h = norm2(nx, ny);
     // Below h_small the direction of P1 - P2 drowns in rounding (the points
     // are known to ~1e-16 of the size).  Its limit as the overlap vanishes
     // is a constant of the configuration (NOTES.md), so take it from the same
     // pair pushed to overlap h_small along the common normal: continuous at
     // h_small and within ~h_small/size rad of the limit below it.
-    const double h_small = 1e-7 * std::fmin(std::fmin(s1.a, s1.b), std::fmin(s2.a, s2.b));
+    const double h_small = 1e-7 * min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
     if (h < h_small) {
         double g1x, g1y, g2x, g2y, cx, cy;
         potential_gradient(s2, r.p1x, r.p1y, &g2x, &g2y);  // egg 2's outward normal at P1
@@ -429,7 +437,8 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
     unit(normal[0], normal[1], &nx, &ny);
     const double height = nx * (q.x - origin[0]) + ny * (q.y - origin[1]);  // of the mass centre
     if (height > s.rbound * (1.0 + 1e-12)) return EGG_OK;  // clear of the wall
-    const double c = std::cos(q.theta), sn = std::sin(q.theta);
+    double c, sn;
+    sincos_angle(q.theta, &c, &sn);
     const double vx = c * nx + sn * ny, vy = -sn * nx + c * ny;  // wall normal in the egg's frame
     const double w0 = height - vx * s.xc;
     Minimum m;
