@@ -17,7 +17,7 @@ bool finite_pose(const egg_pose *q) {
 bool finite2(const double *v) { return v != nullptr && std::isfinite(v[0]) && std::isfinite(v[1]); }
 
 // The settings of egg_options_default.
-constexpr egg::Settings kDefaults{EGG_SOLVER_NEWTON, 50, 1e-8, 1e-6};
+constexpr egg::Settings kDefaults{EGG_SOLVER_NEWTON, 50, 1e-7, 1e-6};
 
 // NULL means the defaults; anything else must be a valid setting.
 bool read_options(const egg_options *o, egg::Settings *set) {

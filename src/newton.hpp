@@ -63,8 +63,10 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
                         m.evaluations, true};
             return m;
         }
-        // kSign on a near miss: the quadratic model's minimum is far above 0
-        if (goal == Goal::kSign && e.g2 > 0.0 && std::fabs(d) < 0.1 && e.g > 4.0 * std::fabs(e.g1 * d)) {
+        // kSign on a near miss: the quadratic model's minimum, g - |g1 d|/2,
+        // is above 0 by the decrease it predicts (a cubic term as large as the
+        // quadratic one would still leave it positive)
+        if (goal == Goal::kSign && e.g2 > 0.0 && std::fabs(d) < 0.25 && e.g > std::fabs(e.g1 * d)) {
             m.converged = true;
             break;
         }

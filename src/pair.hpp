@@ -4,6 +4,8 @@
 
 #include "geometry.hpp"
 
+#include <cmath>
+
 namespace egg {
 
 // Affine map between local frames: p_B = R p_A + o.
@@ -34,11 +36,33 @@ inline Frame frame_between(const egg_shape &sa, const egg_pose &qa, double ca, d
 }
 
 // B's potential along A's boundary at (c, s), with its first two
-// derivatives in A's boundary parameter t, and the point in B's frame.
+// derivatives in A's boundary parameter t, and the point in B's frame scaled
+// by B's radii (xi = X / a_B, eta = Y / b_B), where the potential is simply
+// xi^2 + eta^2 (1 + K xi) - 1.
 struct PotentialAlong {
     double g, g1, g2;  // potential and d/dt, d2/dt2
-    double X, Y;       // the boundary point of A in B's frame
+    double X, Y;       // the boundary point of A, in B's scaled frame
     double X1, Y1;     // its derivative in t
+};
+
+// A's boundary mapped into B's scaled frame: (xi, eta) = M (cos t, y(t)/b_A)
+// + o, M folding in the rotation and both eggs' radii, made once per search.
+struct CurveMap {
+    double P, Q, R, S, oxi, oeta;  // xi = P c + Q u + oxi, eta = R c + S u + oeta, u = y / b_A
+    double KA, qA, KB;             // K of A, 1 - K of A, K of B
+
+    CurveMap(const egg_shape &A, const egg_shape &B, const Frame &T) {
+        const double ia = 1.0 / B.a, ib = 1.0 / B.b;
+        P = T.r00 * A.a * ia;
+        Q = T.r01 * A.b * ia;
+        R = T.r10 * A.a * ib;
+        S = T.r11 * A.b * ib;
+        oxi = T.ox * ia;
+        oeta = T.oy * ib;
+        KA = A.K;
+        qA = 1.0 - A.K;
+        KB = B.K;
+    }
 };
 
 #if defined(__GNUC__)
@@ -47,41 +71,50 @@ struct PotentialAlong {
 #define EGG_INLINE inline
 #endif
 
-// The hot function of the library: inlined into the Newton loop.
+// The hot function of the library: inlined into the Newton loop.  The
+// clamped potential (NOTES.md): in the ghost zone 1 + K xi <= 0 it is xi^2 - 1.
 template <bool EggA, bool EggB>
-EGG_INLINE PotentialAlong potential_along(const egg_shape &A, const egg_shape &B, const Frame &T, double c,
-                                      double s) {
-    const CurvePoint p = curve_point<EggA>(A, c, s);
+EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s) {
+    double u, u1, u2;  // y / b_A and its derivatives (geometry.hpp, egg_curve_point)
+    if (EggA) {
+        const double e = 1.0 + c;
+        const double D = max2(M.qA + M.KA * e, M.qA);
+        const double rs = 1.0 / std::sqrt(D), rD = rs * rs;
+        const double N = M.qA * c + 0.5 * M.KA * e * e;
+        u = s * rs;
+        u1 = N * rs * rD;
+        u2 = s * (1.5 * M.KA * N - D * D) * rs * rD * rD;
+    } else {
+        u = s;
+        u1 = c;
+        u2 = -s;
+    }
     PotentialAlong r;
-    r.X = T.r00 * p.x + T.r01 * p.y + T.ox;
-    r.Y = T.r10 * p.x + T.r11 * p.y + T.oy;
-    r.X1 = T.r00 * p.dx + T.r01 * p.dy;
-    r.Y1 = T.r10 * p.dx + T.r11 * p.dy;
-    const double X2 = T.r00 * p.ddx + T.r01 * p.ddy;
-    const double Y2 = T.r10 * p.ddx + T.r11 * p.ddy;
-    const double ia = B.inv_a2, ib = B.inv_b2;
-    const double gx = r.X * r.X * ia;
-    const double gx1 = 2.0 * r.X * r.X1 * ia;
-    const double gx2 = 2.0 * (r.X1 * r.X1 + r.X * X2) * ia;
+    r.X = M.P * c + M.Q * u + M.oxi;
+    r.Y = M.R * c + M.S * u + M.oeta;
+    r.X1 = M.Q * u1 - M.P * s;
+    r.Y1 = M.S * u1 - M.R * s;
+    const double X2 = M.Q * u2 - M.P * c;
+    const double Y2 = M.S * u2 - M.R * c;
+    const double gx = r.X * r.X, gx1 = 2.0 * r.X * r.X1, gx2 = 2.0 * (r.X1 * r.X1 + r.X * X2);
     double L = 1.0;
     if (EggB) {
-        L = 1.0 + B.k * r.X;
-        if (L <= 0.0) {  // ghost zone: the clamped potential is x^2/a^2 - 1
+        L = 1.0 + M.KB * r.X;
+        if (L <= 0.0) {
             r.g = gx - 1.0;
             r.g1 = gx1;
             r.g2 = gx2;
             return r;
         }
     }
-    const double yy = r.Y * r.Y * ib, yy1 = 2.0 * r.Y * r.Y1 * ib;
-    const double yy2 = 2.0 * (r.Y1 * r.Y1 + r.Y * Y2) * ib;
+    const double yy = r.Y * r.Y, yy1 = 2.0 * r.Y * r.Y1, yy2 = 2.0 * (r.Y1 * r.Y1 + r.Y * Y2);
     r.g = gx + yy * L - 1.0;
     r.g1 = gx1 + yy1 * L;
     r.g2 = gx2 + yy2 * L;
     if (EggB) {
-        const double kX1 = B.k * r.X1;
+        const double kX1 = M.KB * r.X1;
         r.g1 += yy * kX1;
-        r.g2 += 2.0 * yy1 * kX1 + yy * B.k * X2;
+        r.g2 += 2.0 * yy1 * kX1 + yy * M.KB * X2;
     }
     return r;
 }

@@ -59,7 +59,7 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Le
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
     r.converged = true;
-    if (level == Level::kTouching && (c2_in_1 || inside(s2, c1x, c1y))) {
+    if (level == Level::kTouching && c2_in_1) {
         r.touching = true;  // a mass centre inside the other egg: certain, no search
         return r;
     }
@@ -92,17 +92,14 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Le
 // B's potential along A's boundary, for the Newton loop.
 template <bool EggA, bool EggB>
 struct AlongBoundary {
-    const egg_shape &A, &B;
-    const Frame &T;
-    EGG_INLINE PotentialAlong operator()(double c, double s) const {
-        return potential_along<EggA, EggB>(A, B, T, c, s);
-    }
-    // A minimum with g >= 0 on B's ghost line (1 + kx -> 0, behind the blunt
-    // end) may be the valley that the clamping leaves there, at 1/K^2 - 1,
-    // rather than the egg's own minimum: worth a second look.
-    // (The region 1 + kx < (1 - K)/2 lies beyond x = -a: no interior point.)
+    CurveMap M;
+    EGG_INLINE PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(M, c, s); }
+    // A point on B's ghost line (1 + K xi -> 0, behind the blunt end) may be
+    // in the valley that the clamping leaves there, at 1/K^2 - 1, rather than
+    // near the egg's own minimum: worth a second look.  (The region
+    // 1 + K xi < (1 - K)/2 lies beyond x = -a: no interior point.)
     template <class P>
-    bool suspicious(const P &m) const { return EggB && 1.0 + B.k * m.X < 0.5 * (1.0 - B.K); }
+    bool suspicious(const P &m) const { return EggB && 1.0 + M.KB * m.X < 0.5 * (1.0 - M.KB); }
 };
 
 // A candidate start of the Newton search.
@@ -183,27 +180,34 @@ inline int start_samples(const egg_shape &A, const egg_shape &B) {
 template <bool Egg1, bool Egg2>
 GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set) {
     const Frame T21 = T12.inverse();
-    const AlongBoundary<Egg1, Egg2> along1{s1, s2, T12};
-    const AlongBoundary<Egg2, Egg1> along2{s2, s1, T21};
+    const AlongBoundary<Egg1, Egg2> along1{CurveMap(s1, s2, T12)};
+    const AlongBoundary<Egg2, Egg1> along2{CurveMap(s2, s1, T21)};
     const int samples = start_samples(s1, s2);
     // Starts: with a hint point h, the boundary point it projects to (x = a
     // cos t, y = b sin t / sqrt(1 + K cos t) solved for t from h's x and y:
     // exact on the boundary, sound on the flat blunt face as K -> 1);
     // without, the point whose (ellipse) normal is along u; and the point in
     // direction u.
-    auto starts = [&](const egg_shape &A, const auto &along, bool hint, double hx, double hy, double ux,
-                      double uy, Goal goal) {
+    // (The searches work in the other egg's scaled frame; their points come
+    // back in its plain frame.)
+    auto starts = [&](const egg_shape &A, const egg_shape &B, const auto &along, bool hint, double hx, double hy,
+                      double ux, double uy, Goal goal) {
+        Minimum m;
         if (hint) {
             const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.k * hx, 0.0) : 1.0;
-            return newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, samples, set, goal);
+            m = newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, samples, set, goal);
+        } else {
+            m = newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, samples, set, goal);
         }
-        return newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, samples, set, goal);
+        m.X *= B.a;
+        m.Y *= B.b;
+        return m;
     };
     auto search1 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
-        return starts(s1, along1, hint, hx, hy, ux, uy, goal);
+        return starts(s1, s2, along1, hint, hx, hy, ux, uy, goal);
     };
     auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
-        return starts(s2, along2, hint, hx, hy, ux, uy, goal);
+        return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal);
     };
     return gp_solve(s1, s2, T12, level, samples > 0, search1, search2);
 }
