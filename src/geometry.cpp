@@ -35,21 +35,24 @@ double golden_min(F f, double lo, double hi, int iters, double *argmin) {
     return f1 <= f2 ? f1 : f2;
 }
 
-// Global minimum of f on [lo, hi]: M + 1 samples, then golden refinement
-// around the best one (the ends are candidates themselves).
+// Global minimum of f on [lo, hi]: M + 1 samples, and every sampled local
+// minimum (ends included) refined by golden section, so that two minima that
+// nearly tie are both resolved (the inscribed circle touches at two or three
+// points at once).
 template <class F>
 double sampled_min(F f, double lo, double hi, int M) {
     const double h = (hi - lo) / M;
-    int best = 0;
-    double fbest = f(lo);
-    for (int i = 1; i <= M; ++i) {
-        const double v = f(lo + i * h);
-        if (v < fbest) { fbest = v; best = i; }
+    double best = f(lo), f2 = best, f1 = f(lo + h);  // f2 = f(t_{i-2}), f1 = f(t_{i-1})
+    if (f2 <= f1) best = golden_min(f, lo, lo + h, 64, nullptr);
+    for (int i = 2; i <= M; ++i) {
+        const double f0 = f(lo + i * h);
+        if (f1 <= f2 && f1 <= f0) best = std::fmin(best, golden_min(f, lo + (i - 2) * h, lo + i * h, 64, nullptr));
+        best = std::fmin(best, f0);
+        f2 = f1;
+        f1 = f0;
     }
-    const double a = lo + (best > 0 ? best - 1 : 0) * h;
-    const double b = lo + (best < M ? best + 1 : M) * h;
-    const double v = golden_min(f, a, b, 64, nullptr);
-    return v < fbest ? v : fbest;
+    if (f1 <= f2) best = std::fmin(best, golden_min(f, hi - h, hi, 64, nullptr));
+    return best;
 }
 
 // Samples for the sampled searches over t in [0, pi] (the egg is symmetric

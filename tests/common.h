@@ -19,7 +19,7 @@
 
 #define TEST_PI 3.14159265358979323846
 
-static int all_finite(const egg_contact *c) {
+static inline int all_finite(const egg_contact *c) {
     const double v[] = {c->overlap, c->point[0], c->point[1], c->normal[0], c->normal[1],
                         c->p1[0],   c->p1[1],    c->p2[0],    c->p2[1]};
     size_t i;
@@ -28,12 +28,12 @@ static int all_finite(const egg_contact *c) {
     return 1;
 }
 
-static void make_shapes(const test_pair *p, egg_shape *s1, egg_shape *s2) {
+static inline void make_shapes(const test_pair *p, egg_shape *s1, egg_shape *s2) {
     assert_int_equal(egg_shape_init(s1, p->a1, p->b1, p->K1), EGG_OK);
     assert_int_equal(egg_shape_init(s2, p->a2, p->b2, p->K2), EGG_OK);
 }
 
-static void make_refs(const test_pair *p, ref_egg *e1, ref_egg *e2) {
+static inline void make_refs(const test_pair *p, ref_egg *e1, ref_egg *e2) {
     ref_make(e1, p->a1, p->b1, p->K1, p->q1.x, p->q1.y, p->q1.theta);
     ref_make(e2, p->a2, p->b2, p->K2, p->q2.x, p->q2.y, p->q2.theta);
 }
@@ -45,7 +45,7 @@ typedef struct accuracy {
     double worst_overlap, worst_point; /* error / allowed; <= 1 passes */
 } accuracy;
 
-static void check_against_reference(const test_pair *p, const egg_options *opt, accuracy *acc) {
+static inline void check_against_reference(const test_pair *p, const egg_options *opt, accuracy *acc) {
     egg_shape s1, s2;
     egg_contact c;
     ref_egg e1, e2;
@@ -76,7 +76,7 @@ static void check_against_reference(const test_pair *p, const egg_options *opt, 
     }
 }
 
-static void assert_accuracy(const accuracy *acc, const char *what) {
+static inline void assert_accuracy(const accuracy *acc, const char *what) {
     print_message("%s: %d pairs, %d touching; worst overlap error %.3g, worst point error %.3g "
                   "(of the allowed); wrong touching %d, bad status %d, non-finite %d\n",
                   what, acc->pairs, acc->touching, acc->worst_overlap, acc->worst_point, acc->wrong_touching,

@@ -12,13 +12,13 @@
 
 typedef struct test_rng { unsigned long long s; } test_rng;
 
-static double rng_uniform(test_rng *r) { /* xorshift64*, in [0, 1) */
+static inline double rng_uniform(test_rng *r) { /* xorshift64*, in [0, 1) */
     r->s ^= r->s >> 12;
     r->s ^= r->s << 25;
     r->s ^= r->s >> 27;
     return (double)((r->s * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
 }
-static double rng_range(test_rng *r, double lo, double hi) { return lo + (hi - lo) * rng_uniform(r); }
+static inline double rng_range(test_rng *r, double lo, double hi) { return lo + (hi - lo) * rng_uniform(r); }
 
 enum { PAIR_LIGHT = 0, PAIR_MODERATE = 1, PAIR_NEAR_MISS = 2 };
 
@@ -38,7 +38,7 @@ typedef struct pair_space {
 
 static const pair_space PAIRS_DEFAULT = {0.0, 0.99, 6.0, 1.0, 0.0};
 
-static void random_shape(test_rng *r, const pair_space *sp, double *a, double *b, double *K) {
+static inline void random_shape(test_rng *r, const pair_space *sp, double *a, double *b, double *K) {
     double size = sp->scale * rng_range(r, 0.5, 2.0), ab = rng_range(r, 1.0, sp->abmax);
     *K = sp->kmin == 0.0 && rng_uniform(r) < 0.1 ? 0.0 : rng_range(r, sp->kmin, sp->kmax);
     *a = size * sqrt(ab);
@@ -47,7 +47,7 @@ static void random_shape(test_rng *r, const pair_space *sp, double *a, double *b
 
 /* Separation along (ux, uy) at which the pair first touches, by bisection
    on egg_touching. */
-static double contact_distance(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2,
+static inline double contact_distance(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2,
                                egg_pose q2, double ux, double uy) {
     double lo = 0.0, hi = s1->rbound + s2->rbound;
     int i, t = 0;
@@ -61,7 +61,7 @@ static double contact_distance(const egg_shape *s1, const egg_pose *q1, const eg
     return 0.5 * (lo + hi);
 }
 
-static void random_pair(test_rng *r, int regime, const pair_space *sp, test_pair *p) {
+static inline void random_pair(test_rng *r, int regime, const pair_space *sp, test_pair *p) {
     egg_shape s1, s2;
     double phi = rng_range(r, 0.0, 6.283185307179586), ux = cos(phi), uy = sin(phi), d, bmin;
     random_shape(r, sp, &p->a1, &p->b1, &p->K1);

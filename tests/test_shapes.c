@@ -1,0 +1,295 @@
+/* Shapes: validation, and every metric against closed forms (K = 0), the
+ * hypergeometric closed forms (NOTES.md) and independent long-double
+ * integration and sampling (K > 0). */
+#include "common.h"
+
+static double rel(double x, long double ref) { return fabs((double)((x - ref) / ref)); }
+
+/* Ellipse perimeter by the arithmetic-geometric mean (Gauss). */
+static double ellipse_perimeter(double a, double b) {
+    long double x = a > b ? a : b, y = a > b ? b : a, sum, pw = 0.5L, c;
+    sum = 0.5L * (x * x - y * y);
+    while (fabsl(x - y) > 1e-19L * x) {
+        long double nx = 0.5L * (x + y), ny = sqrtl(x * y);
+        c = 0.5L * (x - y);
+        pw *= 2.0L;
+        sum += pw * c * c;
+        x = nx;
+        y = ny;
+    }
+    {
+        long double big = a > b ? a : b;
+        return (double)(4.0L * TEST_PI * (big * big - sum) / (x + y)); /* 2 pi / AGM */
+    }
+}
+
+/* 2F1(p, q; r; z) by its series, in long double (|z| <= 0.81 here). */
+static long double hyp2f1(long double p, long double q, long double r, long double z) {
+    long double term = 1.0L, sum = 1.0L;
+    int n;
+    for (n = 0; n < 5000 && fabsl(term) > 1e-22L * fabsl(sum); ++n) {
+        term *= (p + n) * (q + n) / ((r + n) * (n + 1)) * z;
+        sum += term;
+    }
+    return sum;
+}
+
+static void test_bad_input(void **state) {
+    egg_shape s;
+    egg_metrics m;
+    const double bad[][3] = {{0, 1, 0.5},  {-1, 1, 0.5},      {1, 0, 0.5},       {1, -2, 0.5},   {1, 1, -0.1},
+                             {1, 1, 1.0},  {1, 1, 1.5},       {NAN, 1, 0.5},     {1, NAN, 0.5},  {1, 1, NAN},
+                             {INFINITY, 1, 0.5}, {1, INFINITY, 0.5}, {1, 1, INFINITY}, {1e-60, 1, 0.5}, {1, 1e60, 0.5}};
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; ++i)
+        assert_int_equal(egg_shape_init(&s, bad[i][0], bad[i][1], bad[i][2]), EGG_EINVAL);
+    assert_int_equal(egg_shape_init(NULL, 1, 1, 0.5), EGG_EINVAL);
+    assert_int_equal(egg_shape_init(&s, 1, 1, 0.99999999), EGG_OK);
+    assert_int_equal(egg_shape_init(&s, 1e-50, 1e50, 0.5), EGG_OK);
+    assert_int_equal(egg_shape_metrics(&s, NULL), EGG_EINVAL);
+    assert_int_equal(egg_shape_metrics(NULL, &m), EGG_EINVAL);
+    memset(&s, 0, sizeof s);
+    assert_int_equal(egg_shape_metrics(&s, &m), EGG_EINVAL);
+    assert_int_equal(egg_shape_init(&s, 1, 0.5, 0.3), EGG_OK);
+    s.K = 0.4; /* edited by hand: no longer a shape egg_shape_init made */
+    assert_int_equal(egg_shape_metrics(&s, &m), EGG_EINVAL);
+}
+
+static void test_kinds(void **state) {
+    egg_shape s;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s, 2, 2, 0), EGG_OK);
+    assert_int_equal(s.kind, EGG_KIND_CIRCLE);
+    assert_int_equal(egg_shape_init(&s, 2, 1, 0), EGG_OK);
+    assert_int_equal(s.kind, EGG_KIND_ELLIPSE);
+    assert_int_equal(egg_shape_init(&s, 2, 2, 1e-12), EGG_OK);
+    assert_int_equal(s.kind, EGG_KIND_EGG);
+}
+
+/* K = 0: the ellipse's closed forms. */
+static void test_ellipse_closed_forms(void **state) {
+    const double ab[][2] = {{1, 1}, {2, 1}, {1, 2}, {3.5, 0.7}, {20, 1}, {1, 20}, {1e-6, 5e-7}, {1e3, 2e3}};
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof ab / sizeof ab[0]; ++i) {
+        double a = ab[i][0], b = ab[i][1], P = ellipse_perimeter(a, b);
+        egg_shape s;
+        egg_metrics m;
+        assert_int_equal(egg_shape_init(&s, a, b, 0.0), EGG_OK);
+        assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+        assert_true(rel(m.area, TEST_PI * a * b) < 1e-14);
+        assert_true(rel(m.J, TEST_PI * a * b * (a * a + b * b) / 4) < 1e-14);
+        assert_true(rel(m.perimeter, P) < 1e-12);
+        assert_true(rel(m.sphericity, 4 * TEST_PI * TEST_PI * a * b / (P * P)) < 1e-12);
+        assert_true(rel(m.roundness, fmin(a, b) / fmax(a, b)) < 1e-14);
+        assert_true(m.xc == 0.0 && m.xm == 0.0);
+        assert_true(rel(m.bmax, b) < 1e-15);
+        assert_true(rel(m.rbound, fmax(a, b)) < 1e-15);
+    }
+}
+
+/* K > 0: area, xc, J, perimeter against the reference's own long-double
+   integration, and area and xc against the hypergeometric closed forms. */
+static void test_mass_properties(void **state) {
+    const double Ks[] = {1e-12, 1e-9, 1e-6, 0.1, 0.3, 0.6, 0.9, 0.99, 0.999, 0.9999};
+    const double abs_[] = {1.0, 1.5, 3.0, 20.0, 0.05};
+    size_t i, j;
+    double worst = 0;
+    (void)state;
+    for (i = 0; i < sizeof Ks / sizeof Ks[0]; ++i) {
+        for (j = 0; j < sizeof abs_ / sizeof abs_[0]; ++j) {
+            double K = Ks[i], a = sqrt(abs_[j]), b = 1.0 / sqrt(abs_[j]);
+            egg_shape s;
+            egg_metrics m;
+            long double A, J, P, xc;
+            assert_int_equal(egg_shape_init(&s, a, b, K), EGG_OK);
+            assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+            ref_mass(a, b, K, &A, &J, &P);
+            xc = ref_xc(a, b, K);
+            worst = fmax(worst, fmax(fmax(rel(m.area, A), rel(m.J, J)), rel(m.perimeter, P)));
+            assert_true(rel(m.area, A) < 1e-12);
+            assert_true(rel(m.J, J) < 1e-12);
+            assert_true(rel(m.perimeter, P) < 1e-12);
+            assert_true(m.xc <= 0.0 && s.xc == m.xc);
+            if (K >= 1e-3) assert_true(rel(m.xc, xc) < 1e-12); /* the reference's sum cancels below */
+            if (K <= 0.9) {
+                long double F1 = hyp2f1(0.25L, 0.75L, 2.0L, (long double)K * K);
+                long double F2 = hyp2f1(0.75L, 1.25L, 3.0L, (long double)K * K);
+                assert_true(rel(m.area, TEST_PI * a * b * F1) < 1e-13);
+                assert_true(rel(m.xc, -(a * K / 8.0L) * F2 / F1) < 1e-13);
+            }
+            assert_true(rel(m.sphericity, 4 * TEST_PI * m.area / (m.perimeter * m.perimeter)) < 1e-15);
+        }
+    }
+    print_message("mass properties: worst relative error %.3g against the long-double reference\n", worst);
+}
+
+/* Widest point and bounding radius against dense long-double sampling. */
+static void test_extents(void **state) {
+    const double Ks[] = {1e-9, 0.2, 0.5, 0.8, 0.95, 0.999};
+    const double abs_[] = {1.0, 2.0, 6.0, 0.3};
+    size_t i, j;
+    (void)state;
+    for (i = 0; i < sizeof Ks / sizeof Ks[0]; ++i) {
+        for (j = 0; j < sizeof abs_ / sizeof abs_[0]; ++j) {
+            double K = Ks[i], a = sqrt(abs_[j]), b = 1.0 / sqrt(abs_[j]);
+            egg_shape s;
+            egg_metrics m;
+            long double ymax = 0, tmax = 0, rmax = 0, lo, hi, xc = ref_xc(a, b, K);
+            int n, k;
+            assert_int_equal(egg_shape_init(&s, a, b, K), EGG_OK);
+            assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+            for (n = 0; n <= 200000; ++n) {
+                long double t = TEST_PI * n / 200000.0L, x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
+                long double r = sqrtl((x - xc) * (x - xc) + y * y);
+                if (y > ymax) { ymax = y; tmax = t; }
+                if (r > rmax) rmax = r;
+            }
+            /* refine the widest point: y(t) is smooth and has one maximum */
+            lo = tmax - TEST_PI / 200000.0L;
+            hi = tmax + TEST_PI / 200000.0L;
+            for (k = 0; k < 200; ++k) {
+                long double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+                long double y1 = sinl(m1) / sqrtl(1 + K * cosl(m1)), y2 = sinl(m2) / sqrtl(1 + K * cosl(m2));
+                if (y1 < y2) lo = m1; else hi = m2;
+            }
+            tmax = 0.5L * (lo + hi);
+            ymax = b * sinl(tmax) / sqrtl(1 + K * cosl(tmax));
+            assert_true(rel(m.bmax, ymax) < 1e-13);
+            assert_true(fabs((double)(m.xm - a * cosl(tmax))) < 1e-6 * a); /* a flat maximum: x is ill-posed */
+            assert_true(m.rbound >= (double)rmax * (1 - 1e-15));
+            assert_true(rel(m.rbound, rmax) < 1e-9); /* sampling resolution of the reference */
+            assert_true(s.rmax >= m.rbound);
+        }
+    }
+}
+
+/* Smallest radius of curvature by central differences in long double;
+   largest inscribed circle by a direct search; their ratio is the roundness. */
+static long double ref_curvature_radius(double a, double b, double K, long double t) {
+    const long double h = 1e-5L;
+    long double x[3], y[3], dx, dy, ddx, ddy;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        long double u = t + (i - 1) * h;
+        x[i] = a * cosl(u);
+        y[i] = b * sinl(u) / sqrtl(1 + K * cosl(u));
+    }
+    dx = (x[2] - x[0]) / (2 * h);
+    dy = (y[2] - y[0]) / (2 * h);
+    ddx = (x[2] - 2 * x[1] + x[0]) / (h * h);
+    ddy = (y[2] - 2 * y[1] + y[0]) / (h * h);
+    return powl(dx * dx + dy * dy, 1.5L) / fabsl(dx * ddy - dy * ddx);
+}
+
+static long double ref_inscribed(double a, double b, double K) {
+    /* distance from (x0, 0) to the boundary, maximised over x0 (concave) */
+    long double lo = -a, hi = a;
+    int k, n;
+    for (k = 0; k < 100; ++k) {
+        long double x0[2], d[2];
+        int j;
+        x0[0] = lo + (hi - lo) / 3;
+        x0[1] = hi - (hi - lo) / 3;
+        for (j = 0; j < 2; ++j) {
+            long double best = 1e300L, tb = 0, l2, h2;
+            int m;
+            for (n = 0; n <= 4000; ++n) {
+                long double t = TEST_PI * n / 4000, x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
+                long double dd = (x - x0[j]) * (x - x0[j]) + y * y;
+                if (dd < best) { best = dd; tb = t; }
+            }
+            l2 = tb - TEST_PI / 4000;
+            h2 = tb + TEST_PI / 4000;
+            for (m = 0; m < 100; ++m) {
+                long double m1 = l2 + (h2 - l2) / 3, m2 = h2 - (h2 - l2) / 3, xa, ya, xb, yb;
+                xa = a * cosl(m1); ya = b * sinl(m1) / sqrtl(1 + K * cosl(m1));
+                xb = a * cosl(m2); yb = b * sinl(m2) / sqrtl(1 + K * cosl(m2));
+                if ((xa - x0[j]) * (xa - x0[j]) + ya * ya < (xb - x0[j]) * (xb - x0[j]) + yb * yb) h2 = m2; else l2 = m1;
+            }
+            {
+                long double t = 0.5L * (l2 + h2), x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
+                long double dd = (x - x0[j]) * (x - x0[j]) + y * y;
+                if (dd < best) best = dd;
+            }
+            d[j] = best;
+        }
+        if (d[0] < d[1]) lo = x0[0]; else hi = x0[1];
+    }
+    {
+        long double x0 = 0.5L * (lo + hi), best = 1e300L;
+        for (n = 0; n <= 200000; ++n) {
+            long double t = TEST_PI * n / 200000, x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
+            long double dd = (x - x0) * (x - x0) + y * y;
+            if (dd < best) best = dd;
+        }
+        return sqrtl(best);
+    }
+}
+
+static void test_roundness(void **state) {
+    const double Ks[] = {0.05, 0.3, 0.6, 0.9, 0.99};
+    const double abs_[] = {1.0, 1.5, 3.0, 0.5};
+    size_t i, j;
+    (void)state;
+    for (i = 0; i < sizeof Ks / sizeof Ks[0]; ++i) {
+        for (j = 0; j < sizeof abs_ / sizeof abs_[0]; ++j) {
+            double K = Ks[i], a = sqrt(abs_[j]), b = 1.0 / sqrt(abs_[j]);
+            egg_shape s;
+            egg_metrics m;
+            long double rmin = 1e300L, rin, tb = 0;
+            int n;
+            assert_int_equal(egg_shape_init(&s, a, b, K), EGG_OK);
+            assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+            for (n = 0; n <= 20000; ++n) {
+                long double t = TEST_PI * n / 20000, r = ref_curvature_radius(a, b, K, t);
+                if (r < rmin) { rmin = r; tb = t; }
+            }
+            {
+                long double lo = tb - TEST_PI / 20000, hi = tb + TEST_PI / 20000;
+                int k;
+                if (lo < 0) lo = 0;
+                for (k = 0; k < 80; ++k) {
+                    long double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+                    if (ref_curvature_radius(a, b, K, m1) < ref_curvature_radius(a, b, K, m2)) hi = m2; else lo = m1;
+                }
+                rmin = ref_curvature_radius(a, b, K, 0.5L * (lo + hi));
+            }
+            rin = ref_inscribed(a, b, K);
+            if (rel(m.roundness, rmin / rin) >= 1e-8)
+                print_message("K %g a/b %g: roundness %.15g, reference %.15Lg\n", K, a / b, m.roundness, rmin / rin);
+            assert_true(rel(m.roundness, rmin / rin) < 1e-8);
+            /* NOTES.md: the pointed tip has curvature radius b^2/(a(1+K)) */
+            assert_true(rel(ref_curvature_radius(a, b, K, 0.0L), b * b / (a * (1 + K))) < 1e-8);
+            assert_true(m.roundness <= b * b / (a * (1 + K)) / (double)rin * (1 + 1e-9)); /* the tip bounds it */
+        }
+    }
+}
+
+/* The paper's observations on its Tables 1 and 2 (a/b = 1.5): sphericity and
+   roundness both fall as K grows. */
+static void test_paper_trends(void **state) {
+    double prev_s = 2, prev_r = 2, K;
+    (void)state;
+    for (K = 0.0; K < 0.95; K += 0.1) {
+        egg_shape s;
+        egg_metrics m;
+        assert_int_equal(egg_shape_init(&s, 1.5, 1.0, K), EGG_OK);
+        assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+        assert_true(m.sphericity < prev_s && m.roundness < prev_r);
+        assert_true(m.sphericity > 0 && m.sphericity <= 1 && m.roundness > 0 && m.roundness <= 1);
+        prev_s = m.sphericity;
+        prev_r = m.roundness;
+    }
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_input),       cmocka_unit_test(test_kinds),
+        cmocka_unit_test(test_ellipse_closed_forms), cmocka_unit_test(test_mass_properties),
+        cmocka_unit_test(test_extents),         cmocka_unit_test(test_roundness),
+        cmocka_unit_test(test_paper_trends),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
