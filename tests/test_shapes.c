@@ -183,55 +183,50 @@ static long double ref_curvature_radius(double a, double b, double K, long doubl
     return powl(dx * dx + dy * dy, 1.5L) / fabsl(dx * ddy - dy * ddx);
 }
 
+static long double dist2_at(double a, double b, double K, long double x0, long double t) {
+    long double x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
+    return (x - x0) * (x - x0) + y * y;
+}
+
+/* Least squared distance from (x0, 0) to the boundary: 4000 samples, each
+   sampled local minimum (the ends too) refined by ternary search. */
+static long double min_dist2(double a, double b, double K, long double x0) {
+    const int n = 4000;
+    long double f[4001], best = 1e300L;
+    int i, k;
+    for (i = 0; i <= n; ++i) f[i] = dist2_at(a, b, K, x0, TEST_PI * i / n);
+    for (i = 0; i <= n; ++i) {
+        long double lo, hi;
+        if ((i > 0 && f[i] > f[i - 1]) || (i < n && f[i] > f[i + 1])) continue;
+        lo = TEST_PI * (i > 0 ? i - 1 : 0) / n;
+        hi = TEST_PI * (i < n ? i + 1 : n) / n;
+        for (k = 0; k < 100; ++k) {
+            long double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+            if (dist2_at(a, b, K, x0, m1) < dist2_at(a, b, K, x0, m2)) hi = m2; else lo = m1;
+        }
+        if (dist2_at(a, b, K, x0, 0.5L * (lo + hi)) < best) best = dist2_at(a, b, K, x0, 0.5L * (lo + hi));
+        if (f[i] < best) best = f[i];
+    }
+    return best;
+}
+
+/* Largest inscribed circle: its centre is on the axis; the distance to the
+   boundary is concave along it, so a ternary search finds the best centre. */
 static long double ref_inscribed(double a, double b, double K) {
-    /* distance from (x0, 0) to the boundary, maximised over x0 (concave) */
     long double lo = -a, hi = a;
-    int k, n;
-    for (k = 0; k < 100; ++k) {
-        long double x0[2], d[2];
-        int j;
-        x0[0] = lo + (hi - lo) / 3;
-        x0[1] = hi - (hi - lo) / 3;
-        for (j = 0; j < 2; ++j) {
-            long double best = 1e300L, tb = 0, l2, h2;
-            int m;
-            for (n = 0; n <= 4000; ++n) {
-                long double t = TEST_PI * n / 4000, x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
-                long double dd = (x - x0[j]) * (x - x0[j]) + y * y;
-                if (dd < best) { best = dd; tb = t; }
-            }
-            l2 = tb - TEST_PI / 4000;
-            h2 = tb + TEST_PI / 4000;
-            for (m = 0; m < 100; ++m) {
-                long double m1 = l2 + (h2 - l2) / 3, m2 = h2 - (h2 - l2) / 3, xa, ya, xb, yb;
-                xa = a * cosl(m1); ya = b * sinl(m1) / sqrtl(1 + K * cosl(m1));
-                xb = a * cosl(m2); yb = b * sinl(m2) / sqrtl(1 + K * cosl(m2));
-                if ((xa - x0[j]) * (xa - x0[j]) + ya * ya < (xb - x0[j]) * (xb - x0[j]) + yb * yb) h2 = m2; else l2 = m1;
-            }
-            {
-                long double t = 0.5L * (l2 + h2), x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
-                long double dd = (x - x0[j]) * (x - x0[j]) + y * y;
-                if (dd < best) best = dd;
-            }
-            d[j] = best;
-        }
-        if (d[0] < d[1]) lo = x0[0]; else hi = x0[1];
+    int k;
+    for (k = 0; k < 110; ++k) {
+        long double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        if (min_dist2(a, b, K, m1) < min_dist2(a, b, K, m2)) lo = m1; else hi = m2;
     }
-    {
-        long double x0 = 0.5L * (lo + hi), best = 1e300L;
-        for (n = 0; n <= 200000; ++n) {
-            long double t = TEST_PI * n / 200000, x = a * cosl(t), y = b * sinl(t) / sqrtl(1 + K * cosl(t));
-            long double dd = (x - x0) * (x - x0) + y * y;
-            if (dd < best) best = dd;
-        }
-        return sqrtl(best);
-    }
+    return sqrtl(min_dist2(a, b, K, 0.5L * (lo + hi)));
 }
 
 static void test_roundness(void **state) {
     const double Ks[] = {0.05, 0.3, 0.6, 0.9, 0.99};
     const double abs_[] = {1.0, 1.5, 3.0, 0.5};
     size_t i, j;
+    double worst = 0;
     (void)state;
     for (i = 0; i < sizeof Ks / sizeof Ks[0]; ++i) {
         for (j = 0; j < sizeof abs_ / sizeof abs_[0]; ++j) {
@@ -259,12 +254,14 @@ static void test_roundness(void **state) {
             rin = ref_inscribed(a, b, K);
             if (rel(m.roundness, rmin / rin) >= 1e-8)
                 print_message("K %g a/b %g: roundness %.15g, reference %.15Lg\n", K, a / b, m.roundness, rmin / rin);
-            assert_true(rel(m.roundness, rmin / rin) < 1e-8);
+            worst = fmax(worst, rel(m.roundness, rmin / rin));
+            assert_true(rel(m.roundness, rmin / rin) < 1e-8); /* the finite differences' accuracy */
             /* NOTES.md: the pointed tip has curvature radius b^2/(a(1+K)) */
             assert_true(rel(ref_curvature_radius(a, b, K, 0.0L), b * b / (a * (1 + K))) < 1e-8);
             assert_true(m.roundness <= b * b / (a * (1 + K)) / (double)rin * (1 + 1e-9)); /* the tip bounds it */
         }
     }
+    print_message("roundness: worst relative difference %.3g from the reference\n", worst);
 }
 
 /* The paper's observations on its Tables 1 and 2 (a/b = 1.5): sphericity and
