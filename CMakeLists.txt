@@ -29,7 +29,9 @@ set_target_properties(eggcontact_objects PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(eggcontact_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_compile_options(eggcontact_objects PRIVATE -fno-exceptions -fno-rtti -Wall -Wextra)
+# -fno-exceptions: no exception can cross the C edge; -fno-math-errno: the
+# library never reads errno, so sqrt compiles to one instruction.
+target_compile_options(eggcontact_objects PRIVATE -fno-exceptions -fno-rtti -fno-math-errno -Wall -Wextra)
 target_link_libraries(eggcontact_objects PRIVATE GSL::gsl)
 
 add_library(eggcontact SHARED $<TARGET_OBJECTS:eggcontact_objects>)
@@ -54,9 +56,9 @@ install(TARGETS eggcontact eggcontact_static
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/eggcontact.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
-add_subdirectory(examples)
-
 include(CTest)
+add_subdirectory(examples)
+add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -18,17 +18,19 @@ endif()
 add_library(egg_reference STATIC reference.c)
 target_link_libraries(egg_reference PUBLIC m)
 
+find_package(Threads REQUIRED)
+
 function(egg_cmocka_test name)
   add_executable(${name} ${name}.c)
   set_target_properties(${name} PROPERTIES C_STANDARD 99)
-  target_link_libraries(${name} PRIVATE eggcontact egg_reference ${EGG_CMOCKA} m)
+  target_link_libraries(${name} PRIVATE eggcontact egg_reference ${EGG_CMOCKA} m ${ARGN})
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 
 egg_cmocka_test(test_shapes)
 egg_cmocka_test(test_contact)
 egg_cmocka_test(test_wall)
-egg_cmocka_test(test_solvers)
+egg_cmocka_test(test_solvers GSL::gsl Threads::Threads)
 
 # The public header is plain C89 and also C++.
 add_library(test_header_c89 OBJECT header_c89.c)

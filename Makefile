@@ -1,0 +1,101 @@
+# eggcontact: the short commands.
+#
+#   make demo      install missing Debian packages, build and run the demo
+#   make test      install missing Debian packages, build with CMake, run CTest
+#   make bench     the benchmark (instruction counts and times, side by side)
+#   make lib       static and shared library with only a compiler, GSL and make
+#   make examples  the C examples, against the plain-make library
+#   make install   PREFIX=/usr/local (DESTDIR is honoured)
+#
+# `make lib` is for codes that vendor src/ and include/ into a plain-make
+# build: it needs no CMake.
+
+PREFIX ?= /usr/local
+LIBDIR ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+BUILD ?= build
+CMAKE_BUILD ?= $(BUILD)/cmake
+
+CC ?= cc
+CXX ?= c++
+CFLAGS ?= -O2
+CXXFLAGS ?= -O2
+
+# one source of the version: the header
+VERSION_MAJOR := $(shell sed -n 's/^\#define EGG_VERSION_MAJOR *\([0-9]*\).*/\1/p' include/eggcontact.h)
+VERSION_MINOR := $(shell sed -n 's/^\#define EGG_VERSION_MINOR *\([0-9]*\).*/\1/p' include/eggcontact.h)
+VERSION_PATCH := $(shell sed -n 's/^\#define EGG_VERSION_PATCH *\([0-9]*\).*/\1/p' include/eggcontact.h)
+VERSION := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
+
+GSL_CFLAGS := $(shell pkg-config --cflags gsl 2>/dev/null)
+GSL_LIBS := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -lm)
+
+# -fno-exceptions: no exception can cross the C edge; -fno-math-errno: the
+# library never reads errno, so sqrt compiles to one instruction.
+EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-exceptions -fno-rtti \
+                -fno-math-errno -Wall -Wextra -Iinclude $(GSL_CFLAGS)
+
+SOURCES := $(wildcard src/*.cpp)
+OBJECTS := $(patsubst src/%.cpp,$(BUILD)/obj/%.o,$(SOURCES))
+STATIC := $(BUILD)/lib/libeggcontact.a
+SONAME := libeggcontact.so.$(VERSION_MAJOR)
+SHARED := $(BUILD)/lib/libeggcontact.so.$(VERSION)
+
+.PHONY: all lib examples demo test bench install clean deps
+.DELETE_ON_ERROR:
+
+all: lib
+
+lib: $(STATIC) $(SHARED)
+
+$(BUILD)/obj/%.o: src/%.cpp $(wildcard src/*.hpp) include/eggcontact.h
+	@mkdir -p $(@D)
+	$(CXX) $(CXXFLAGS) $(EGG_CXXFLAGS) -c $< -o $@
+
+$(STATIC): $(OBJECTS)
+	@mkdir -p $(@D)
+	rm -f $@
+	ar rcs $@ $^
+
+$(SHARED): $(OBJECTS)
+	@mkdir -p $(@D)
+	$(CXX) -shared -Wl,-soname,$(SONAME) -o $@ $^ $(GSL_LIBS) -lm
+	ln -sf libeggcontact.so.$(VERSION) $(BUILD)/lib/$(SONAME)
+	ln -sf $(SONAME) $(BUILD)/lib/libeggcontact.so
+
+# C examples, linked statically so that they run from the build tree
+examples: $(BUILD)/examples/contact_demo
+
+$(BUILD)/examples/%: examples/%.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -Iinclude $< -o $@ $(STATIC) $(GSL_LIBS) -lstdc++ -lm
+
+deps:
+	@sh scripts/install-deps
+
+demo: deps
+	@$(MAKE) --no-print-directory examples
+	$(BUILD)/examples/contact_demo
+
+test: deps
+	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(CMAKE_BUILD) -j 2
+	ctest --test-dir $(CMAKE_BUILD) --output-on-failure -j 2
+
+bench: deps
+	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(CMAKE_BUILD) -j 2 --target egg_bench
+	$(CMAKE_BUILD)/bench/egg_bench
+
+install: lib
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
+	install -m 644 include/eggcontact.h $(DESTDIR)$(INCLUDEDIR)/
+	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
+	ln -sf libeggcontact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libeggcontact.so
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
+	    -e 's|@VERSION@|$(VERSION)|' eggcontact.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/eggcontact.pc
+
+clean:
+	rm -rf $(BUILD)

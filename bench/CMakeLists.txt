@@ -1,0 +1,7 @@
+add_executable(egg_bench bench.c)
+target_include_directories(egg_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(egg_bench PRIVATE eggcontact_static m)
+if(BUILD_TESTING)
+  # a smoke run, so that the benchmark cannot rot (no timing is checked)
+  add_test(NAME bench_quick COMMAND egg_bench --quick)
+endif()

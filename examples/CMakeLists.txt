@@ -1,0 +1,5 @@
+add_executable(contact_demo contact_demo.c)
+target_link_libraries(contact_demo PRIVATE eggcontact)
+if(BUILD_TESTING)
+  add_test(NAME example_contact_demo COMMAND contact_demo)
+endif()

@@ -1,0 +1,140 @@
+/* Egg against a wall: the reference, exact cases, bad input. */
+#include "common.h"
+
+static void test_against_reference(void **state) {
+    test_rng r = {21};
+    int i, touching = 0;
+    double worst_ov = 0, worst_pt = 0;
+    egg_options gsl, checked;
+    (void)state;
+    egg_options_default(&gsl);
+    gsl.solver = EGG_SOLVER_GSL;
+    egg_options_default(&checked);
+    checked.solver = EGG_SOLVER_CHECKED;
+    for (i = 0; i < 1500; ++i) {
+        pair_space sp = {0.0, 0.9999, 20.0, 1.0, 0.0};
+        double a, b, K, o[2], n[2], phi, h, ov;
+        egg_shape s;
+        egg_pose q;
+        egg_contact c, cg, cc;
+        ref_egg e;
+        long double p1[2], dref;
+        sp.scale = i % 3 == 0 ? 1e-6 : (i % 3 == 1 ? 1.0 : 1e3);
+        sp.offset = i % 2 ? 1e6 : 0.0;
+        random_shape(&r, &sp, &a, &b, &K);
+        assert_int_equal(egg_shape_init(&s, a, b, K), EGG_OK);
+        q.x = sp.offset * sp.scale + rng_range(&r, -1, 1) * sp.scale;
+        q.y = rng_range(&r, -1, 1) * sp.scale;
+        q.theta = rng_range(&r, -3.2, 3.2);
+        phi = rng_range(&r, -3.2, 3.2);
+        n[0] = cos(phi);
+        n[1] = sin(phi);
+        ref_make(&e, a, b, K, q.x, q.y, q.theta);
+        /* the wall line placed at a chosen depth below the egg's lowest point */
+        o[0] = q.x;
+        o[1] = q.y;
+        dref = ref_wall(&e, o, n, p1); /* height of the lowest point over a line through the centre */
+        h = (i % 4 == 3 ? 1.0 : -1.0) * b * pow(10.0, rng_range(&r, -9.0, -0.7));
+        o[0] = q.x + ((double)dref - h) * n[0];
+        o[1] = q.y + ((double)dref - h) * n[1];
+        dref = ref_wall(&e, o, n, p1);
+        assert_int_equal(egg_wall_query(&s, &q, o, n, NULL, &c), EGG_OK);
+        assert_int_equal(egg_wall_query(&s, &q, o, n, &gsl, &cg), EGG_OK);
+        assert_int_equal(egg_wall_query(&s, &q, o, n, &checked, &cc), EGG_OK);
+        assert_true(all_finite(&c));
+        assert_int_equal(c.touching, dref < 0);
+        assert_int_equal(cg.touching, c.touching);
+        if (!c.touching) {
+            assert_true(c.overlap == 0.0);
+            continue;
+        }
+        touching++;
+        ov = fabs(c.overlap - (double)-dref) / (1e-9 * b + 1e-6 * c.overlap);
+        worst_ov = fmax(worst_ov, ov);
+        worst_pt = fmax(worst_pt, hypot(c.p1[0] - (double)p1[0], c.p1[1] - (double)p1[1]) / (1e-9 * a));
+        assert_true(ov <= 1.0);
+        assert_true(fabs(cg.overlap - c.overlap) <= 1e-9 * b + 1e-6 * c.overlap);
+        /* P2 on the line, normal = -n, point halfway */
+        assert_true(fabs(n[0] * (c.p2[0] - o[0]) + n[1] * (c.p2[1] - o[1])) <= 1e-9 * b + 1e-15 * fabs(o[0]));
+        assert_true(fabs(c.normal[0] + n[0]) < 1e-15 && fabs(c.normal[1] + n[1]) < 1e-15);
+        assert_true(fabs(c.point[0] - 0.5 * (c.p1[0] + c.p2[0])) <= 1e-12 * (fabs(c.point[0]) + a));
+    }
+    print_message("wall: %d touching; worst overlap error %.3g, worst point error %.3g (of the allowed)\n", touching,
+                  worst_ov, worst_pt);
+    assert_true(worst_pt <= 1.0);
+    assert_true(touching > 800);
+}
+
+static void test_exact_cases(void **state) {
+    egg_shape circle, egg;
+    egg_pose q = {3.0, 4.0, 1.0};
+    double o[2] = {0.0, 3.5}, up[2] = {0.0, 1.0}, up_long[2] = {0.0, 7.0};
+    egg_contact c, c2;
+    (void)state;
+    assert_int_equal(egg_shape_init(&circle, 0.75, 0.75, 0.0), EGG_OK);
+    assert_int_equal(egg_wall_query(&circle, &q, o, up, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(c.overlap - 0.25) < 1e-15);
+    assert_true(fabs(c.p1[0] - 3.0) < 1e-15 && fabs(c.p1[1] - 3.25) < 1e-15);
+    assert_true(fabs(c.p2[1] - 3.5) < 1e-15 && fabs(c.point[1] - 3.375) < 1e-15);
+    assert_true(c.normal[0] == 0.0 && c.normal[1] == -1.0);
+    /* a normal that is not of unit length is taken as its direction */
+    assert_int_equal(egg_wall_query(&circle, &q, o, up_long, NULL, &c2), EGG_OK);
+    assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15);
+    /* the egg standing on its pointed tip: the lowest point is the tip */
+    assert_int_equal(egg_shape_init(&egg, 1.3, 0.6, 0.8), EGG_OK);
+    q.theta = -TEST_PI / 2;
+    o[1] = q.y - (1.3 - egg.xc) + 0.01;
+    assert_int_equal(egg_wall_query(&egg, &q, o, up, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(c.overlap - 0.01) < 1e-13 && fabs(c.p1[0] - q.x) < 1e-12);
+    /* lying on its side: the widest point bmax at x = xm touches */
+    {
+        egg_metrics m;
+        assert_int_equal(egg_shape_metrics(&egg, &m), EGG_OK);
+        q.theta = 0.0;
+        o[1] = q.y - m.bmax + 1e-3;
+        assert_int_equal(egg_wall_query(&egg, &q, o, up, NULL, &c), EGG_OK);
+        assert_true(c.touching && fabs(c.overlap - 1e-3) < 1e-13);
+        assert_true(fabs(c.p1[0] - (q.x + m.xm - m.xc)) < 1e-6); /* a flat maximum: x is ill-posed */
+        o[1] = q.y - m.bmax - 1e-12;
+        assert_int_equal(egg_wall_query(&egg, &q, o, up, NULL, &c), EGG_OK);
+        assert_int_equal(c.touching, 0);
+    }
+}
+
+static void test_bad_input(void **state) {
+    egg_shape s, zero;
+    egg_pose q = {0, 0, 0}, qnan = {0, NAN, 0};
+    double o[2] = {0, -0.1}, n[2] = {0, 1}, nzero[2] = {0, 0}, nnan[2] = {NAN, 1}, oinf[2] = {INFINITY, 0};
+    egg_options bad;
+    egg_contact c;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s, 1, 0.5, 0.5), EGG_OK);
+    memset(&zero, 0, sizeof zero);
+    egg_options_default(&bad);
+    bad.max_iter = -3;
+    assert_int_equal(egg_wall_query(NULL, &q, o, n, NULL, &c), EGG_EINVAL);
+    assert_int_equal(c.status, EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&zero, &q, o, n, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, NULL, o, n, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &qnan, o, n, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, NULL, n, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, o, NULL, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, o, nzero, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, o, nnan, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, oinf, n, NULL, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, o, n, &bad, &c), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, o, n, NULL, NULL), EGG_EINVAL);
+    assert_int_equal(egg_wall_query(&s, &q, o, n, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_exact_cases),
+        cmocka_unit_test(test_against_reference),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
