@@ -67,14 +67,13 @@ void egg_options_default(egg_options *o) {
 
 int egg_precheck(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2) {
     if (!s1 || !s2 || !q1 || !q2) return 1;
-    const double dx = q1->x - q2->x, dy = q1->y - q2->y, r = s1->rbound + s2->rbound;
+    const double dx = q1->x - q2->x, dy = q1->y - q2->y, r = s1->rcheck + s2->rcheck;
     // Kept to a few instructions: the full query checks the fingerprint; here
     // a shape that egg_shape_init never filled (kind not 1..3) answers 1.
     const bool made = static_cast<unsigned>(s1->kind - 1) < 3u && static_cast<unsigned>(s2->kind - 1) < 3u;
-    // The comparisons answer 1 for NaN and Inf too; the 1e-12 covers the
-    // rounding of d and r.
+    // The comparisons answer 1 for NaN and Inf too.
     const double d2 = dx * dx + dy * dy;
-    return !(made && d2 > r * r * (1.0 + 1e-12) && d2 <= DBL_MAX);
+    return !(made && d2 > r * r && d2 <= DBL_MAX);
 }
 
 int egg_touching(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,

@@ -177,7 +177,7 @@ unsigned int shape_fingerprint(const egg_shape &sh) {
     // independent multiplications (cheap on every query), folded to 32 bits.
     const std::uint64_t h = bits(sh.a) * 0x9e3779b97f4a7c15ull ^ bits(sh.b) * 0xc2b2ae3d27d4eb4full ^
                             bits(sh.K) * 0x165667b19e3779f9ull ^ bits(sh.xc) * 0xd6e8feb86659fd93ull ^
-                            bits(sh.rbound) * 0xff51afd7ed558ccdull ^ static_cast<std::uint64_t>(sh.kind);
+                            bits(sh.rcheck) * 0xff51afd7ed558ccdull ^ static_cast<std::uint64_t>(sh.kind);
     return static_cast<unsigned int>(h >> 32) ^ static_cast<unsigned int>(h) ^ 0x2545f491u;
 }
 
@@ -196,7 +196,10 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     s.xc = s.kind == EGG_KIND_EGG ? mass_integrals(a, b, K).xc : 0.0;
     s.rbound = bounding_radius(s);
     const double bm = widest_halfwidth(b, K);
-    s.rmax = std::hypot(a - s.xc, bm);
+    s.rmax = std::hypot(a - s.xc, bm);  // the corner of [-a, a] x [-bmax, bmax] farthest from the mass centre
+    // Two such radii sum to at least (r1 + r2)(1 + 5e-13): the pre-check's
+    // margin for the rounding of the distance and the radii.
+    s.rcheck = s.rbound * (1.0 + 5e-13);
     s.check = shape_fingerprint(s);
     *sh = s;
     return EGG_OK;

@@ -303,8 +303,8 @@ void to_global(const egg_shape &s, const egg_pose &q, double c, double sn, doubl
 int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                const Settings &set, Level level, egg_contact *out) {
     *out = egg_contact{};
-    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rbound + s2.rbound;
-    if (dx * dx + dy * dy > rs * rs * (1.0 + 1e-12)) return EGG_OK;  // apart: nothing to solve
+    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
+    if (dx * dx + dy * dy > rs * rs) return EGG_OK;  // apart (egg_precheck's test): nothing to solve
     double c1, sn1, c2, sn2;
     sincos_angle(q1.theta, &c1, &sn1);
     sincos_angle(q2.theta, &c2, &sn2);
@@ -440,7 +440,7 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
     double nx, ny;
     unit(normal[0], normal[1], &nx, &ny);
     const double height = nx * (q.x - origin[0]) + ny * (q.y - origin[1]);  // of the mass centre
-    if (height > s.rbound * (1.0 + 1e-12)) return EGG_OK;  // clear of the wall
+    if (height > s.rcheck) return EGG_OK;  // clear of the wall
     double c, sn;
     sincos_angle(q.theta, &c, &sn);
     const double vx = c * nx + sn * ny, vy = -sn * nx + c * ny;  // wall normal in the egg's frame
