@@ -61,6 +61,7 @@ typedef struct egg_shape {
     double rbound;       /* smallest radius about the mass centre holding the egg */
     double rmax;         /* the paper's r_max = sqrt(a^2 + bmax^2), about the mass centre */
     double rcheck;       /* rbound widened by 5e-13 (the rounding of distances) */
+    double aspect;       /* max(a/b, b/a) */
     int kind;            /* EGG_KIND_CIRCLE, EGG_KIND_ELLIPSE or EGG_KIND_EGG */
     unsigned int check;  /* fingerprint of the fields above */
     double reserved[4];  /* room to grow without breaking the ABI; zero */

@@ -193,6 +193,7 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     s.k = K / a;
     s.inv_a2 = 1.0 / (a * a);
     s.inv_b2 = 1.0 / (b * b);
+    s.aspect = a > b ? a / b : b / a;
     s.xc = s.kind == EGG_KIND_EGG ? mass_integrals(a, b, K).xc : 0.0;
     s.rbound = bounding_radius(s);
     const double bm = widest_halfwidth(b, K);

@@ -37,8 +37,8 @@ inline void rotate(double *c, double *s, double d) {
     *s = *s * cd + c0 * sd;
 }
 
-// obj(c, s) returns a PotentialAlong (value, two derivatives, point), and
-// obj.suspicious(point) tells where the search should stop and be looked at
+// obj(c, s) returns a PotentialAlong (value, two derivatives, point),
+// obj.point(c, s, &X, &Y) the point alone, and obj.suspicious(point) tells where the search should stop and be looked at
 // again by the caller (a ghost-line valley, see query.cpp).  e is the
 // objective already evaluated at the start (c, s).  max_iter bounds the
 // evaluations of this loop (the start's are not counted).
@@ -57,10 +57,11 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
         double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -radius : radius);
         if (std::fabs(d) > radius) d = std::copysign(radius, d);
         if (std::fabs(d) < tol) {
-            // converged: take the last (tiny) step by extrapolation, no evaluation
+            // converged: take the last (tiny) step; the point where it lands
+            // exactly, the value by Taylor (error ~ g3 d^3), no derivatives
             rotate(&c, &s, d);
-            m = Minimum{c, s, e.g + d * (e.g1 + 0.5 * d * e.g2), e.X + d * e.X1, e.Y + d * e.Y1,
-                        m.evaluations, true};
+            m = Minimum{c, s, e.g + d * (e.g1 + 0.5 * d * e.g2), 0.0, 0.0, m.evaluations, true};
+            obj.point(c, s, &m.X, &m.Y);
             return m;
         }
         // kSign on a near miss: the quadratic model's minimum, g - |g1 d|/2,

@@ -71,6 +71,14 @@ struct CurveMap {
 #define EGG_INLINE inline
 #endif
 
+// The point of A's boundary at (c, s) in B's scaled frame, alone.
+template <bool EggA>
+inline void point_along(const CurveMap &M, double c, double s, double *X, double *Y) {
+    const double u = EggA ? s / std::sqrt(max2(M.qA + M.KA * (1.0 + c), M.qA)) : s;
+    *X = M.P * c + M.Q * u + M.oxi;
+    *Y = M.R * c + M.S * u + M.oeta;
+}
+
 // The hot function of the library: inlined into the Newton loop.  The
 // clamped potential (NOTES.md): in the ghost zone 1 + K xi <= 0 it is xi^2 - 1.
 template <bool EggA, bool EggB>

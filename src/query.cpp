@@ -48,9 +48,8 @@ struct GpResult {
 // whose potentials have several valleys) a near miss is confirmed by the
 // second search, and P1 searched again from P2 if that one finds an overlap.
 template <class Search1, class Search2>
-GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, bool hard,
-                  Search1 search1, Search2 search2) {
-    const Frame T21 = T12.inverse();
+GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21, Level level,
+                  bool hard, Search1 search1, Search2 search2) {
     double c2x, c2y, c1x, c1y;
     T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
     T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
@@ -94,6 +93,7 @@ template <bool EggA, bool EggB>
 struct AlongBoundary {
     CurveMap M;
     EGG_INLINE PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(M, c, s); }
+    void point(double c, double s, double *X, double *Y) const { point_along<EggA>(M, c, s, X, Y); }
     // A point on B's ghost line (1 + K xi -> 0, behind the blunt end) may be
     // in the valley that the clamping leaves there, at 1/K^2 - 1, rather than
     // near the egg's own minimum: worth a second look.  (The region
@@ -145,7 +145,7 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     // overlap (a light overlap has one), and one from which Newton takes a
     // short step towards a minimum is near one: the other starts are for the
     // rest, and for pairs with several valleys.
-    const bool near_min = first.e.g2 > 0.0 && std::fabs(first.e.g1) < 0.25 * first.e.g2;
+    const bool near_min = first.e.g2 > 0.0 && std::fabs(first.e.g1) < 0.5 * first.e.g2;
     if (!(first.e.g < 0.0 || near_min) || samples > 0) {
         unit(x2, y2, &c, &s);
         if (c != first.c || s != first.s) add(c, s);
@@ -165,14 +165,12 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     return m;
 }
 
-double aspect(const egg_shape &s) { return s.a > s.b ? s.a / s.b : s.b / s.a; }
-
 // Sampled starts for elongated pairs, whose potentials can have a valley at
 // each place where one egg passes the other, narrower than the two cheap
 // starts can tell apart, and for K > 0.9, whose potential is nearly flat
 // behind the flattened blunt end.  Rounder, milder pairs need none.
 inline int start_samples(const egg_shape &A, const egg_shape &B) {
-    const double r = std::fmax(aspect(A), aspect(B));
+    const double r = max2(A.aspect, B.aspect);
     const int n = r <= 3.0 ? 0 : 8 * static_cast<int>(std::ceil(r));
     return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
 }
@@ -209,7 +207,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
         return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal);
     };
-    return gp_solve(s1, s2, T12, level, samples > 0, search1, search2);
+    return gp_solve(s1, s2, T12, T21, level, samples > 0, search1, search2);
 }
 
 // Two circles: the particular points lie on the line of centres.
@@ -262,7 +260,7 @@ double gsl_pair_slope(const void *p, double t) {
 // for elongated eggs and for very different sizes.
 int gsl_samples(const egg_shape &A, const egg_shape &B) {
     const double size = A.rbound > B.rbound ? A.rbound / B.rbound : B.rbound / A.rbound;
-    const double n = 128.0 + 32.0 * (aspect(A) + aspect(B) + size);
+    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size);
     return n > 4096.0 ? 4096 : static_cast<int>(n);
 }
 
@@ -278,7 +276,7 @@ GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Leve
     auto search2 = [&](bool, double, double, double, double, Goal) {
         return gsl_minimize(f2, n, set.tol, set.max_iter);
     };
-    return gp_solve(s1, s2, T12, level, false, search1, search2);
+    return gp_solve(s1, s2, T12, T21, level, false, search1, search2);
 }
 
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
@@ -400,6 +398,11 @@ struct WallHeight {
         const CurvePoint p = curve_point<IsEgg>(S, c, s);
         return PotentialAlong{w0 + vx * p.x + vy * p.y, vx * p.dx + vy * p.dy, vx * p.ddx + vy * p.ddy,
                               p.x, p.y, p.dx, p.dy};
+    }
+    void point(double c, double s, double *X, double *Y) const {
+        const CurvePoint p = curve_point<IsEgg>(S, c, s);
+        *X = p.x;
+        *Y = p.y;
     }
     template <class P>
     bool suspicious(const P &) const { return false; }
