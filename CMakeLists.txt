@@ -30,8 +30,11 @@ set_target_properties(eggcontact_objects PROPERTIES
 target_include_directories(eggcontact_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # -fno-exceptions: no exception can cross the C edge; -fno-math-errno: the
-# library never reads errno, so sqrt compiles to one instruction.
-target_compile_options(eggcontact_objects PRIVATE -fno-exceptions -fno-rtti -fno-math-errno -Wall -Wextra)
+# library never reads errno, so sqrt compiles to one instruction;
+# -ffp-contract=off: no fused multiply-add, so every CPU (and both clones of
+# the hot path, src/query.hpp) gives the same bits.
+set(EGG_PRIVATE_FLAGS -fno-exceptions -fno-rtti -fno-math-errno -ffp-contract=off -Wall -Wextra)
+target_compile_options(eggcontact_objects PRIVATE ${EGG_PRIVATE_FLAGS})
 target_link_libraries(eggcontact_objects PRIVATE GSL::gsl)
 
 add_library(eggcontact SHARED $<TARGET_OBJECTS:eggcontact_objects>)

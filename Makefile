@@ -31,8 +31,10 @@ GSL_CFLAGS := $(shell pkg-config --cflags gsl 2>/dev/null)
 GSL_LIBS := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -lm)
 
 # -fno-exceptions: no exception can cross the C edge; -fno-math-errno: the
-# library never reads errno, so sqrt compiles to one instruction.
-EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-exceptions -fno-rtti \
+# library never reads errno, so sqrt compiles to one instruction;
+# -ffp-contract=off: no fused multiply-add, so every CPU (and both clones of
+# the hot path, src/query.hpp) gives the same bits.
+EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-exceptions -fno-rtti -ffp-contract=off \
                 -fno-math-errno -Wall -Wextra -Iinclude $(GSL_CFLAGS)
 
 SOURCES := $(wildcard src/*.cpp)

@@ -117,7 +117,7 @@ struct Start {
 template <class Obj>
 Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, int samples, const Settings &set,
                     Goal goal) {
-    Start first, second;  // the best start, and the best one off the ghost lines otherwise
+    Start first{}, second{};  // the best start, and the best one off the ghost lines otherwise
     auto add = [&](double c, double s) {
         const Start st{obj(c, s), c, s};
         if (st.e.g < first.e.g) {
@@ -264,7 +264,8 @@ int gsl_samples(const egg_shape &A, const egg_shape &B) {
     return n > 4096.0 ? 4096 : static_cast<int>(n);
 }
 
-GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set) {
+EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level,
+                         const Settings &set) {
     const Frame T21 = T12.inverse();
     const GslPairCtx ctx1{&s1, &s2, &T12}, ctx2{&s2, &s1, &T21};
     const Objective1D f1{&gsl_pair_value, &gsl_pair_slope, &ctx1};
@@ -296,11 +297,51 @@ void to_global(const egg_shape &s, const egg_pose &q, double c, double sn, doubl
     g[1] = q.y + sn * x + c * y;
 }
 
+// Either solver, on a given frame.
+GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T, Level level, const Settings &set,
+               int solver) {
+    return solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T, level, set) : newton_dispatch(s1, s2, T, level, set);
+}
+
+// The normal (in egg 2's frame, from 1 to 2) when P1 - P2 is below h_small,
+// where its direction drowns in rounding (the points are known to ~1e-16 of
+// the size).  Its limit as the overlap vanishes is a constant of the
+// configuration (NOTES.md), so take it from the same pair pushed to overlap
+// h_small along the common normal: continuous at h_small, and within about
+// h_small/size rad of the limit below it.  Rare: kept off the hot path.
+EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const GpResult &r,
+                                   double h, double h_small, const Settings &set, double *nx, double *ny,
+                                   int *evaluations) {
+    double g1x, g1y, g2x, g2y, cx, cy, q2x, q2y, ux, uy, vx, vy;
+    potential_gradient(s2, r.p1x, r.p1y, &g2x, &g2y);  // egg 2's outward normal at P1
+    T12.inverse().apply(r.p2x, r.p2y, &q2x, &q2y);
+    potential_gradient(s1, q2x, q2y, &g1x, &g1y);      // egg 1's outward normal at P2
+    unit(g2x, g2y, &ux, &uy);
+    unit(T12.r00 * g1x + T12.r01 * g1y, T12.r10 * g1x + T12.r11 * g1y, &vx, &vy);
+    unit(vx - ux, vy - uy, &cx, &cy);  // common normal estimate, from 1 to 2
+    Frame deeper = T12;
+    deeper.ox += (h_small - h) * cx;
+    deeper.oy += (h_small - h) * cy;
+    const int solver = set.solver == EGG_SOLVER_GSL ? EGG_SOLVER_GSL : EGG_SOLVER_NEWTON;
+    const GpResult d = solve(s1, s2, deeper, Level::kContact, set, solver);
+    *evaluations += d.evaluations;
+    *nx = cx;
+    *ny = cy;
+    if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) {
+        *nx = d.p1x - d.p2x;
+        *ny = d.p1y - d.p2y;
+    }
+}
+
 }  // namespace
 
-int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-               const Settings &set, Level level, egg_contact *out) {
-    *out = egg_contact{};
+EGG_HOT_CLONES int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                              const Settings &set, Level level, egg_contact *out) {
+    // kTouching fills touching, status and iterations only
+    if (level == Level::kContact) *out = egg_contact{};
+    out->touching = 0;
+    out->status = EGG_OK;
+    out->iterations = 0;
     const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
     if (dx * dx + dy * dy > rs * rs) return EGG_OK;  // apart (egg_precheck's test): nothing to solve
     double c1, sn1, c2, sn2;
@@ -308,7 +349,8 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
     sincos_angle(q2.theta, &c2, &sn2);
     const Frame T12 = frame_between(s1, q1, c1, sn1, s2, q2, c2, sn2);
 
-    if (same_set(s1, s2, T12)) {
+    // (for kTouching the containment test covers the same set)
+    if (level == Level::kContact && same_set(s1, s2, T12)) {
         out->touching = 1;
         if (level == Level::kContact) {  // P1 = P2 = egg 1's pointed tip; normal along its axis
             double px, py;
@@ -322,14 +364,12 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
         return EGG_OK;
     }
 
-    auto solve = [&](const Frame &T, int solver) {
-        return solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T, level, set) : newton_dispatch(s1, s2, T, level, set);
-    };
-    GpResult r = solve(T12, set.solver);
+    const GpResult r = set.solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T12, level, set)
+                                                    : newton_dispatch(s1, s2, T12, level, set);
     int status = r.converged ? EGG_OK : EGG_ENOCONV;
     int evaluations = r.evaluations;
     if (set.solver == EGG_SOLVER_CHECKED) {
-        const GpResult g = solve(T12, EGG_SOLVER_GSL);
+        const GpResult g = gsl_gp(s1, s2, T12, level, set);
         evaluations += g.evaluations;
         const double ov_n = norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching;
         const double ov_g = norm2(g.p1x - g.p2x, g.p1y - g.p2y) * g.touching;
@@ -337,43 +377,18 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
         if (r.touching != g.touching || std::fabs(ov_n - ov_g) > set.check_tol * scale) status = EGG_EMISMATCH;
     }
     out->touching = r.touching;
-    out->iterations = evaluations;
     out->status = status;
-    if (!r.touching || level == Level::kTouching) return status;
-
+    if (!r.touching || level == Level::kTouching) {
+        out->iterations = evaluations;
+        return status;
+    }
     double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y;
     const double h = norm2(nx, ny);
-    // Below h_small the direction of P1 - P2 drowns in rounding (the points
-    // are known to ~1e-16 of the size).  Its limit as the overlap vanishes
-    // is a constant of the configuration (NOTES.md), so take it from the same
-    // pair pushed to overlap h_small along the common normal: continuous at
-    // h_small and within ~h_small/size rad of the limit below it.
     const double h_small = 1e-7 * min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
-    if (h < h_small) {
-        double g1x, g1y, g2x, g2y, cx, cy;
-        potential_gradient(s2, r.p1x, r.p1y, &g2x, &g2y);  // egg 2's outward normal at P1
-        const Frame T21 = T12.inverse();
-        double q2x, q2y;
-        T21.apply(r.p2x, r.p2y, &q2x, &q2y);
-        potential_gradient(s1, q2x, q2y, &g1x, &g1y);      // egg 1's outward normal at P2
-        double ux, uy, vx, vy;
-        unit(g2x, g2y, &ux, &uy);
-        unit(T12.r00 * g1x + T12.r01 * g1y, T12.r10 * g1x + T12.r11 * g1y, &vx, &vy);
-        unit(vx - ux, vy - uy, &cx, &cy);  // common normal estimate, from 1 to 2
-        Frame deeper = T12;
-        deeper.ox += (h_small - h) * cx;
-        deeper.oy += (h_small - h) * cy;
-        const GpResult d = solve(deeper, set.solver == EGG_SOLVER_GSL ? EGG_SOLVER_GSL : EGG_SOLVER_NEWTON);
-        out->iterations += d.evaluations;
-        nx = cx;
-        ny = cy;
-        if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) {
-            nx = d.p1x - d.p2x;
-            ny = d.p1y - d.p2y;
-        }
-    }
+    if (h < h_small) small_overlap_normal(s1, s2, T12, r, h, h_small, set, &nx, &ny, &evaluations);
     double ux, uy;
     unit(nx, ny, &ux, &uy);
+    out->iterations = evaluations;
     out->overlap = h;
     out->normal[0] = c2 * ux - sn2 * uy;
     out->normal[1] = sn2 * ux + c2 * uy;

@@ -48,3 +48,20 @@ add_test(NAME header_c89
 add_test(NAME header_cxx
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++98 -pedantic -Wall -Wextra -Werror
                  -I${PROJECT_SOURCE_DIR}/include -fsyntax-only ${CMAKE_CURRENT_SOURCE_DIR}/header_cxx.cpp)
+
+# The two clones of the hot path (AVX2 and baseline, src/query.hpp) give the
+# same bits: the same contacts from a library built without the clones.
+add_library(eggcontact_baseline STATIC ${PROJECT_SOURCE_DIR}/src/api.cpp ${PROJECT_SOURCE_DIR}/src/geometry.cpp
+            ${PROJECT_SOURCE_DIR}/src/gsl_solver.cpp ${PROJECT_SOURCE_DIR}/src/query.cpp)
+set_target_properties(eggcontact_baseline PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_include_directories(eggcontact_baseline PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_definitions(eggcontact_baseline PRIVATE EGG_NO_CLONES)
+target_compile_options(eggcontact_baseline PRIVATE ${EGG_PRIVATE_FLAGS})
+target_link_libraries(eggcontact_baseline PUBLIC GSL::gsl m)
+add_executable(dump_contacts dump_contacts.c)
+target_link_libraries(dump_contacts PRIVATE eggcontact_static m)
+add_executable(dump_contacts_baseline dump_contacts.c)
+set_target_properties(dump_contacts_baseline PROPERTIES LINKER_LANGUAGE CXX)
+target_link_libraries(dump_contacts_baseline PRIVATE eggcontact_baseline m)
+add_test(NAME clones_same_bits
+         COMMAND sh -c "$<TARGET_FILE:dump_contacts> > clones_a.txt && $<TARGET_FILE:dump_contacts_baseline> > clones_b.txt && cmp clones_a.txt clones_b.txt")
