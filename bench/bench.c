@@ -1,6 +1,9 @@
 /* egg_bench: cost per query of every public call, side by side in one run.
  *
  *   egg_bench [--quick]
+ *   egg_bench --count CALL SHAPE REGIME   (one pass of one call, for callgrind;
+ *        CALL: precheck touching contact wall, SHAPE: 0-3, REGIME: 0-3 as below;
+ *        bench/count-instructions runs it under valgrind)
  *
  * Fixed-seed pairs of one shape each (circle, ellipse a/b = 2, eggs) in the
  * regimes far apart, near miss, light and moderate overlap; each call timed
@@ -99,16 +102,59 @@ static double time_call(const workload *w, int call, const egg_options *opt, dou
     return t[REPS / 2];
 }
 
+static const struct { const char *name; double a, b, K; } shapes[] = {
+    {"circle", 1.0, 1.0, 0.0},
+    {"ellipse a/b=2", 1.41421356, 0.70710678, 0.0},
+    {"egg a/b=2 K=0.6", 1.41421356, 0.70710678, 0.6},
+    {"egg a/b=3 K=0.9", 1.73205081, 0.57735027, 0.9},
+};
+
+/* The calls that --count makes, each behind a function of its own (external,
+   so that its name stays), so that callgrind counts them and not the set-up
+   (which calls egg_touching too). */
+int measured_precheck(const workload *w, int i);
+int measured_touching(const workload *w, int i, int *t);
+int measured_contact(const workload *w, int i, egg_contact *c);
+int measured_wall(const workload *w, int i, const double o[2], const double n[2], egg_contact *c);
+__attribute__((noinline)) int measured_precheck(const workload *w, int i) {
+    return egg_precheck(&w->s, &w->q1[i], &w->s, &w->q2[i]);
+}
+__attribute__((noinline)) int measured_touching(const workload *w, int i, int *t) {
+    return egg_touching(&w->s, &w->q1[i], &w->s, &w->q2[i], NULL, t);
+}
+__attribute__((noinline)) int measured_contact(const workload *w, int i, egg_contact *c) {
+    return egg_contact_query(&w->s, &w->q1[i], &w->s, &w->q2[i], NULL, c);
+}
+__attribute__((noinline)) int measured_wall(const workload *w, int i, const double o[2], const double n[2],
+                                                   egg_contact *c) {
+    return egg_wall_query(&w->s, &w->q1[i], o, n, NULL, c);
+}
+
+/* One pass of one call over the pairs: what callgrind counts. */
+static int count_mode(const char *call, int shape, int regime) {
+    static workload w;
+    const double origin[2] = {0.0, -0.5}, normal[2] = {0.0, 1.0};
+    double acc = 0;
+    int i;
+    make_workload(&w, shapes[shape].a, shapes[shape].b, shapes[shape].K, regime, 1000, 1000 + shape * 10 + regime);
+    for (i = 0; i < w.n; ++i) {
+        egg_contact c;
+        int t = 0;
+        if (strcmp(call, "precheck") == 0) acc += measured_precheck(&w, i);
+        else if (strcmp(call, "touching") == 0) { measured_touching(&w, i, &t); acc += t; }
+        else if (strcmp(call, "contact") == 0) { measured_contact(&w, i, &c); acc += c.overlap; }
+        else { measured_wall(&w, i, origin, normal, &c); acc += c.overlap; }
+    }
+    sink = acc;
+    printf("%d\n", w.n);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     static workload w;
     const int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+    if (argc == 5 && strcmp(argv[1], "--count") == 0) return count_mode(argv[2], atoi(argv[3]), atoi(argv[4]));
     const int n = quick ? 100 : MAX_PAIRS;
-    const struct { const char *name; double a, b, K; } shapes[] = {
-        {"circle", 1.0, 1.0, 0.0},
-        {"ellipse a/b=2", 1.41421356, 0.70710678, 0.0},
-        {"egg a/b=2 K=0.6", 1.41421356, 0.70710678, 0.6},
-        {"egg a/b=3 K=0.9", 1.73205081, 0.57735027, 0.9},
-    };
     const char *regimes[] = {"light", "moderate", "near miss", "far apart"};
     size_t s;
     int reg;
