@@ -28,6 +28,14 @@ static inline int all_finite(const egg_contact *c) {
     return 1;
 }
 
+/* The default options with another solver. */
+static inline egg_options options_with(int solver) {
+    egg_options o;
+    egg_options_default(&o);
+    o.solver = solver;
+    return o;
+}
+
 static inline void make_shapes(const test_pair *p, egg_shape *s1, egg_shape *s2) {
     assert_int_equal(egg_shape_init(s1, p->a1, p->b1, p->K1), EGG_OK);
     assert_int_equal(egg_shape_init(s2, p->a2, p->b2, p->K2), EGG_OK);

@@ -118,12 +118,8 @@ static void test_rigid_motion_invariance(void **state) {
 static void test_ghost_zone(void **state) {
     test_rng r = {13};
     int tried = 0, kept = 0, past_precheck = 0;
-    egg_options gsl, checked;
+    const egg_options gsl = options_with(EGG_SOLVER_GSL), checked = options_with(EGG_SOLVER_CHECKED);
     (void)state;
-    egg_options_default(&gsl);
-    gsl.solver = EGG_SOLVER_GSL;
-    egg_options_default(&checked);
-    checked.solver = EGG_SOLVER_CHECKED;
     while (past_precheck < 120) {
         double a1 = 1.0, b1 = rng_range(&r, 0.4, 1.0), K1 = rng_range(&r, 0.5, 0.99);
         double a2 = rng_range(&r, 0.5, 3.0), b2 = a2 / rng_range(&r, 1.0, 4.0), K2 = rng_range(&r, 0.0, 0.99);

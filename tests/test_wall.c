@@ -5,12 +5,8 @@ static void test_against_reference(void **state) {
     test_rng r = {21};
     int i, touching = 0;
     double worst_ov = 0, worst_pt = 0;
-    egg_options gsl, checked;
+    const egg_options gsl = options_with(EGG_SOLVER_GSL), checked = options_with(EGG_SOLVER_CHECKED);
     (void)state;
-    egg_options_default(&gsl);
-    gsl.solver = EGG_SOLVER_GSL;
-    egg_options_default(&checked);
-    checked.solver = EGG_SOLVER_CHECKED;
     for (i = 0; i < 1500; ++i) {
         pair_space sp = {0.0, 0.9999, 20.0, 1.0, 0.0};
         double a, b, K, o[2], n[2], phi, h, ov;
