@@ -31,7 +31,7 @@ int main(void) {
     int touching;
     const double floor_origin[2] = {0.0, 0.0}, floor_normal[2] = {0.0, 1.0};
     /* poses: the position of each mass centre, and the angle of the pointed end */
-    const egg_pose p1 = {0.0, 1.0, 0.3}, p2 = {1.95, 1.25, 2.8}, p3 = {0.4, 2.4, -1.2}, p4 = {4.0, 1.0, 0.0};
+    const egg_pose p1 = {0.0, 1.0, 0.3}, p2 = {2.3, 1.25, 2.8}, p3 = {0.4, 2.4, -1.2}, p4 = {4.0, 1.0, 0.0};
 
     printf("eggcontact %s\n\n", egg_version_string());
     check(egg_shape_init(&egg, 1.2, 0.6, 0.6), "egg");

@@ -491,8 +491,8 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
     out->p2[1] = out->p1[1] + out->overlap * ny;
     out->point[0] = out->p1[0] + 0.5 * out->overlap * nx;
     out->point[1] = out->p1[1] + 0.5 * out->overlap * ny;
-    out->normal[0] = -nx;
-    out->normal[1] = -ny;
+    out->normal[0] = 0.0 - nx;  // (0.0 - x, not -x: no negative zero)
+    out->normal[1] = 0.0 - ny;
     return status;
 }
 
