@@ -37,16 +37,19 @@ struct GpResult {
 };
 
 // The GP method for one pair, whatever solves the two 1-D searches.
-// search1(hint, hx, hy, ux, uy, goal) gives P1 (in egg 2's frame) and
-// search2(...) gives P2 (in egg 1's frame); u is the direction from the
-// searched egg's mass centre to the other's, in the searched egg's frame, and
+// search1(hint, hx, hy, ux, uy, goal, samples) gives P1 (in egg 2's frame)
+// and search2(...) gives P2 (in egg 1's frame); u is the direction from the
+// searched egg's mass centre to the other's, in the searched egg's frame,
 // (hx, hy), when hint is set, a point of that frame near which the answer is
-// expected (P1 for search 2, P2 for search 1).
+// expected (P1 for search 2, P2 for search 1), and samples a number of
+// sampled starts the search must use at least.
 // Touching: f2(P1) < 0, or egg 2 inside egg 1 (its centre is inside and the
 // boundaries do not cross): every case of CONTRACT.md, the same set included,
 // with one search on a near miss.  For `hard` pairs (elongated, or K > 0.9,
 // whose potentials have several valleys) a near miss is confirmed by the
-// second search, and P1 searched again from P2 if that one finds an overlap.
+// second search, and P1 searched again from P2 and a dense sampling if that
+// one finds an overlap (the overlap is then certain, P1 hides in a narrow
+// valley: a rare case, allowed to cost).
 template <class Search1, class Search2>
 GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21, Level level,
                   bool hard, Search1 search1, Search2 search2) {
@@ -62,17 +65,17 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
         r.touching = true;  // a mass centre inside the other egg: certain, no search
         return r;
     }
-    Minimum m1 = search1(false, 0.0, 0.0, u1x, u1y, goal);
+    Minimum m1 = search1(false, 0.0, 0.0, u1x, u1y, goal, 0);
     r.evaluations = m1.evaluations;
     r.converged = m1.converged;
     r.touching = m1.g < 0.0 || c2_in_1;
     if (!r.touching && hard) {
-        const Minimum m2 = search2(false, 0.0, 0.0, u2x, u2y, goal);
+        const Minimum m2 = search2(false, 0.0, 0.0, u2x, u2y, goal, 0);
         r.evaluations += m2.evaluations;
         if (m2.g < 0.0) {  // the first search missed the overlap
             r.touching = true;
             if (level == Level::kTouching) return r;
-            const Minimum again = search1(true, m2.X, m2.Y, u1x, u1y, goal);
+            const Minimum again = search1(true, m2.X, m2.Y, u1x, u1y, goal, 256);
             r.evaluations += again.evaluations;
             if (again.g < m1.g) m1 = again;
             r.converged = m1.converged && m2.converged;
@@ -81,7 +84,7 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
     if (!r.touching || level == Level::kTouching) return r;
     r.p1x = m1.X;
     r.p1y = m1.Y;
-    const Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal);
+    const Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
     r.evaluations += m2.evaluations;
     r.converged = r.converged && m2.converged;
     T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
@@ -189,23 +192,24 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     // (The searches work in the other egg's scaled frame; their points come
     // back in its plain frame.)
     auto starts = [&](const egg_shape &A, const egg_shape &B, const auto &along, bool hint, double hx, double hy,
-                      double ux, double uy, Goal goal) {
+                      double ux, double uy, Goal goal, int at_least) {
+        const int n = samples > at_least ? samples : at_least;
         Minimum m;
         if (hint) {
             const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.k * hx, 0.0) : 1.0;
-            m = newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, samples, set, goal);
+            m = newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, n, set, goal);
         } else {
-            m = newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, samples, set, goal);
+            m = newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, n, set, goal);
         }
         m.X *= B.a;
         m.Y *= B.b;
         return m;
     };
-    auto search1 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
-        return starts(s1, s2, along1, hint, hx, hy, ux, uy, goal);
+    auto search1 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal, int at_least) {
+        return starts(s1, s2, along1, hint, hx, hy, ux, uy, goal, at_least);
     };
-    auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal) {
-        return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal);
+    auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal, int at_least) {
+        return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal, at_least);
     };
     return gp_solve(s1, s2, T12, T21, level, samples > 0, search1, search2);
 }
@@ -271,10 +275,10 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     const Objective1D f1{&gsl_pair_value, &gsl_pair_slope, &ctx1};
     const Objective1D f2{&gsl_pair_value, &gsl_pair_slope, &ctx2};
     const int n = gsl_samples(s1, s2);
-    auto search1 = [&](bool, double, double, double, double, Goal) {
+    auto search1 = [&](bool, double, double, double, double, Goal, int) {
         return gsl_minimize(f1, n, set.tol, set.max_iter);
     };
-    auto search2 = [&](bool, double, double, double, double, Goal) {
+    auto search2 = [&](bool, double, double, double, double, Goal, int) {
         return gsl_minimize(f2, n, set.tol, set.max_iter);
     };
     return gp_solve(s1, s2, T12, T21, level, false, search1, search2);
