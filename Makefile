@@ -20,6 +20,12 @@ CC ?= cc
 CXX ?= c++
 CFLAGS ?= -O2
 CXXFLAGS ?= -O2
+FFLAGS ?= -O2
+# make's built-in FC is f77; the module is Fortran 2003
+ifeq ($(origin FC),default)
+FC := gfortran
+endif
+HAVE_FC := $(shell command -v $(FC) >/dev/null 2>&1 && echo yes)
 
 # one source of the version: the header
 VERSION_MAJOR := $(shell sed -n 's/^\#define EGG_VERSION_MAJOR *\([0-9]*\).*/\1/p' include/eggcontact.h)
@@ -39,6 +45,13 @@ EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden
 
 SOURCES := $(wildcard src/*.cpp)
 OBJECTS := $(patsubst src/%.cpp,$(BUILD)/obj/%.o,$(SOURCES))
+MODDIR := $(BUILD)/mod
+# the Fortran module goes into the same library when there is a compiler
+ifeq ($(HAVE_FC),yes)
+OBJECTS += $(BUILD)/obj/eggcontact_f.o
+FORTRAN_LIBS := -lgfortran
+FORTRAN_EXAMPLES := $(BUILD)/examples/settle
+endif
 STATIC := $(BUILD)/lib/libeggcontact.a
 SONAME := libeggcontact.so.$(VERSION_MAJOR)
 SHARED := $(BUILD)/lib/libeggcontact.so.$(VERSION)
@@ -54,6 +67,10 @@ $(BUILD)/obj/%.o: src/%.cpp $(wildcard src/*.hpp) include/eggcontact.h
 	@mkdir -p $(@D)
 	$(CXX) $(CXXFLAGS) $(EGG_CXXFLAGS) -c $< -o $@
 
+$(BUILD)/obj/eggcontact_f.o: fortran/eggcontact.f90
+	@mkdir -p $(@D) $(MODDIR)
+	$(FC) $(FFLAGS) -fPIC -J $(MODDIR) -c $< -o $@
+
 $(STATIC): $(OBJECTS)
 	@mkdir -p $(@D)
 	rm -f $@
@@ -61,16 +78,22 @@ $(STATIC): $(OBJECTS)
 
 $(SHARED): $(OBJECTS)
 	@mkdir -p $(@D)
-	$(CXX) -shared -Wl,-soname,$(SONAME) -o $@ $^ $(GSL_LIBS) -lm
+	$(CXX) -shared -Wl,-soname,$(SONAME) -o $@ $^ $(GSL_LIBS) $(FORTRAN_LIBS) -lm
 	ln -sf libeggcontact.so.$(VERSION) $(BUILD)/lib/$(SONAME)
 	ln -sf $(SONAME) $(BUILD)/lib/libeggcontact.so
 
-# C examples, linked statically so that they run from the build tree
-examples: $(BUILD)/examples/contact_demo
+# the examples, linked statically so that they run from the build tree
+examples: $(BUILD)/examples/contact_demo $(FORTRAN_EXAMPLES)
 
 $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -Iinclude $< -o $@ $(STATIC) $(GSL_LIBS) -lstdc++ -lm
+
+# the module file comes with the library's objects (parallel builds wait for it)
+$(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce.f $(STATIC)
+	@mkdir -p $(@D)
+	$(FC) $(FFLAGS) -I$(MODDIR) -J $(BUILD)/examples examples/fortran/pairforce.f examples/fortran/settle.f90 \
+	    -o $@ $(STATIC) $(GSL_LIBS) -lstdc++ -lm
 
 deps:
 	@sh scripts/install-deps
@@ -92,6 +115,7 @@ bench: deps
 install: lib
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
 	install -m 644 include/eggcontact.h $(DESTDIR)$(INCLUDEDIR)/
+	if [ -f $(MODDIR)/eggcontact.mod ]; then install -m 644 $(MODDIR)/eggcontact.mod $(DESTDIR)$(INCLUDEDIR)/; fi
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
 	ln -sf libeggcontact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)

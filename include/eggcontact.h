@@ -54,7 +54,7 @@ extern "C" {
 typedef struct egg_shape {
     double a, b, K;      /* radii along local x and y; off-centre parameter */
     /* derived by egg_shape_init (read-only for callers) */
-    double k;            /* K / a */
+    double K_over_a;     /* k = K / a (named so that Fortran, blind to case, tells it from K) */
     double inv_a2;       /* 1 / a^2 */
     double inv_b2;       /* 1 / b^2 */
     double xc;           /* local abscissa of the mass centre (<= 0) */

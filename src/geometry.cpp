@@ -190,7 +190,7 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     s.b = b;
     s.K = K;
     s.kind = K > 0.0 ? EGG_KIND_EGG : (a == b ? EGG_KIND_CIRCLE : EGG_KIND_ELLIPSE);
-    s.k = K / a;
+    s.K_over_a = K / a;
     s.inv_a2 = 1.0 / (a * a);
     s.inv_b2 = 1.0 / (b * b);
     s.aspect = a > b ? a / b : b / a;

@@ -66,13 +66,13 @@ inline CurvePoint curve_point(const egg_shape &sh, double c, double s) {
 // Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (NOTES.md): equal
 // to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
 inline double potential(const egg_shape &sh, double x, double y) {
-    const double L = max2(1.0 + sh.k * x, 0.0);
+    const double L = max2(1.0 + sh.K_over_a * x, 0.0);
     return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
 }
 
 // Interior test of CONTRACT.md: f < 0 and 1 + kx > 0.
 inline bool inside(const egg_shape &sh, double x, double y) {
-    return 1.0 + sh.k * x > 0.0 && potential(sh, x, y) < 0.0;
+    return 1.0 + sh.K_over_a * x > 0.0 && potential(sh, x, y) < 0.0;
 }
 
 // Fingerprint of the fields egg_shape_init sets; a shape whose check does not

@@ -129,13 +129,13 @@ EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s)
 
 // Gradient of B's clamped potential at a point of B's frame.
 inline void potential_gradient(const egg_shape &B, double X, double Y, double *gx, double *gy) {
-    const double L = 1.0 + B.k * X;
+    const double L = 1.0 + B.K_over_a * X;
     if (L <= 0.0) {
         *gx = 2.0 * X * B.inv_a2;
         *gy = 0.0;
         return;
     }
-    *gx = 2.0 * X * B.inv_a2 + Y * Y * B.inv_b2 * B.k;
+    *gx = 2.0 * X * B.inv_a2 + Y * Y * B.inv_b2 * B.K_over_a;
     *gy = 2.0 * Y * B.inv_b2 * L;
 }
 

@@ -196,7 +196,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
         const int n = samples > at_least ? samples : at_least;
         Minimum m;
         if (hint) {
-            const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.k * hx, 0.0) : 1.0;
+            const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
             m = newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, n, set, goal);
         } else {
             m = newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, n, set, goal);
@@ -337,10 +337,10 @@ EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, con
     }
 }
 
-}  // namespace
-
-EGG_HOT_CLONES int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                              const Settings &set, Level level, egg_contact *out) {
+// The pair query; internal, so that its clones' dispatcher (an ifunc, which
+// GCC exports whatever the visibility) stays out of the library's symbols.
+EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
+                                   const egg_pose &q2, const Settings &set, Level level, egg_contact *out) {
     // kTouching fills touching, status and iterations only
     if (level == Level::kContact) *out = egg_contact{};
     out->touching = 0;
@@ -401,6 +401,13 @@ EGG_HOT_CLONES int pair_query(const egg_shape &s1, const egg_pose &q1, const egg
     // midpoint in the local frame, then moved: no cancellation far from the origin
     to_global(s2, q2, c2, sn2, 0.5 * (r.p1x + r.p2x), 0.5 * (r.p1y + r.p2y), out->point);
     return status;
+}
+
+}  // namespace
+
+int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+               const Settings &set, Level level, egg_contact *out) {
+    return pair_query_impl(s1, q1, s2, q2, set, level, out);
 }
 
 // ---- egg against a wall ----

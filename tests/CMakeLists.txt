@@ -65,3 +65,12 @@ set_target_properties(dump_contacts_baseline PROPERTIES LINKER_LANGUAGE CXX)
 target_link_libraries(dump_contacts_baseline PRIVATE eggcontact_baseline m)
 add_test(NAME clones_same_bits
          COMMAND sh -c "$<TARGET_FILE:dump_contacts> > clones_a.txt && $<TARGET_FILE:dump_contacts_baseline> > clones_b.txt && cmp clones_a.txt clones_b.txt")
+
+if(EGG_WITH_FORTRAN)
+  add_executable(test_fortran_layout fortran/test_fortran_layout.f90 fortran/layout_c.c)
+  target_link_libraries(test_fortran_layout PRIVATE eggcontact)
+  add_test(NAME test_fortran_layout COMMAND test_fortran_layout)
+  add_executable(test_fortran fortran/test_fortran.f90 fortran/layout_c.c)
+  target_link_libraries(test_fortran PRIVATE eggcontact)
+  add_test(NAME test_fortran COMMAND test_fortran)
+endif()

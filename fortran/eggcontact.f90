@@ -1,0 +1,205 @@
+! eggcontact: the Fortran 2003 binding of include/eggcontact.h.
+!
+!   use eggcontact
+!   type(egg_shape) :: s
+!   type(egg_pose) :: q1, q2
+!   type(egg_contact) :: c
+!   st = egg_shape_init(s, 1.2d0, 0.6d0, 0.6d0)
+!   st = egg_contact_query(s, q1, s, q2, out=c)      ! opt absent: defaults
+!
+! The derived types are bind(C) mirrors of the C structs, field for field
+! (reserved fields included); the functions have the C names and dummy
+! names.  Flags are integer(c_int).  Link with -leggcontact.
+module eggcontact
+  use, intrinsic :: iso_c_binding, only: c_int, c_double, c_char, c_ptr, c_null_ptr, c_loc, c_f_pointer, &
+                                         c_associated, c_size_t
+  implicit none
+  private
+
+  ! version (the header's EGG_VERSION_*)
+  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 0, EGG_VERSION_MINOR = 1, EGG_VERSION_PATCH = 0
+  ! status codes
+  integer(c_int), parameter, public :: EGG_OK = 0, EGG_EINVAL = 1, EGG_ENOCONV = 2, EGG_EMISMATCH = 3, &
+                                       EGG_ERANGE = 4
+  ! solvers
+  integer(c_int), parameter, public :: EGG_SOLVER_NEWTON = 0, EGG_SOLVER_GSL = 1, EGG_SOLVER_CHECKED = 2
+  ! shape kinds
+  integer(c_int), parameter, public :: EGG_KIND_CIRCLE = 1, EGG_KIND_ELLIPSE = 2, EGG_KIND_EGG = 3
+
+  type, bind(C), public :: egg_shape
+    real(c_double) :: a, b, K
+    real(c_double) :: K_over_a, inv_a2, inv_b2, xc, rbound, rmax, rcheck, aspect
+    integer(c_int) :: kind, check
+    real(c_double) :: reserved(4)
+  end type egg_shape
+
+  type, bind(C), public :: egg_pose
+    real(c_double) :: x, y, theta
+  end type egg_pose
+
+  type, bind(C), public :: egg_options
+    integer(c_int) :: solver, max_iter
+    real(c_double) :: tol, check_tol
+    real(c_double) :: reserved(4)
+  end type egg_options
+
+  type, bind(C), public :: egg_metrics
+    real(c_double) :: area, xc, J, perimeter, sphericity, roundness, bmax, xm, rbound
+    real(c_double) :: reserved(3)
+  end type egg_metrics
+
+  type, bind(C), public :: egg_contact
+    integer(c_int) :: touching, status, iterations
+    real(c_double) :: overlap, point(2), normal(2), p1(2), p2(2)
+    real(c_double) :: reserved(4)
+  end type egg_contact
+
+  public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
+            egg_contact_query, egg_wall_query, egg_strerror, egg_version_string
+
+  ! The C functions without optional arguments are bound directly.
+  interface
+    function egg_shape_init(s, a, b, K) bind(C, name="egg_shape_init")
+      import :: egg_shape, c_double, c_int
+      type(egg_shape), intent(inout) :: s
+      real(c_double), value :: a, b, K
+      integer(c_int) :: egg_shape_init
+    end function egg_shape_init
+
+    function egg_shape_metrics(s, m) bind(C, name="egg_shape_metrics")
+      import :: egg_shape, egg_metrics, c_int
+      type(egg_shape), intent(in) :: s
+      type(egg_metrics), intent(inout) :: m
+      integer(c_int) :: egg_shape_metrics
+    end function egg_shape_metrics
+
+    subroutine egg_options_default(o) bind(C, name="egg_options_default")
+      import :: egg_options
+      type(egg_options), intent(inout) :: o
+    end subroutine egg_options_default
+
+    function egg_precheck(s1, q1, s2, q2) bind(C, name="egg_precheck")
+      import :: egg_shape, egg_pose, c_int
+      type(egg_shape), intent(in) :: s1, s2
+      type(egg_pose), intent(in) :: q1, q2
+      integer(c_int) :: egg_precheck
+    end function egg_precheck
+  end interface
+
+  ! The ones whose options may be NULL, behind module procedures with an
+  ! optional opt (Fortran 2003 has no optional bind(C) argument).
+  interface
+    function c_touching(s1, q1, s2, q2, opt, touching) bind(C, name="egg_touching")
+      import :: egg_shape, egg_pose, c_ptr, c_int
+      type(egg_shape), intent(in) :: s1, s2
+      type(egg_pose), intent(in) :: q1, q2
+      type(c_ptr), value :: opt
+      integer(c_int), intent(out) :: touching
+      integer(c_int) :: c_touching
+    end function c_touching
+
+    function c_contact_query(s1, q1, s2, q2, opt, out) bind(C, name="egg_contact_query")
+      import :: egg_shape, egg_pose, egg_contact, c_ptr, c_int
+      type(egg_shape), intent(in) :: s1, s2
+      type(egg_pose), intent(in) :: q1, q2
+      type(c_ptr), value :: opt
+      type(egg_contact), intent(inout) :: out
+      integer(c_int) :: c_contact_query
+    end function c_contact_query
+
+    function c_wall_query(s, q, origin, normal, opt, out) bind(C, name="egg_wall_query")
+      import :: egg_shape, egg_pose, egg_contact, c_ptr, c_int, c_double
+      type(egg_shape), intent(in) :: s
+      type(egg_pose), intent(in) :: q
+      real(c_double), intent(in) :: origin(2), normal(2)
+      type(c_ptr), value :: opt
+      type(egg_contact), intent(inout) :: out
+      integer(c_int) :: c_wall_query
+    end function c_wall_query
+
+    function c_strerror(status) bind(C, name="egg_strerror")
+      import :: c_ptr, c_int
+      integer(c_int), value :: status
+      type(c_ptr) :: c_strerror
+    end function c_strerror
+
+    function c_version_string() bind(C, name="egg_version_string")
+      import :: c_ptr
+      type(c_ptr) :: c_version_string
+    end function c_version_string
+
+    function c_strlen(p) bind(C, name="strlen")
+      import :: c_ptr, c_size_t
+      type(c_ptr), value :: p
+      integer(c_size_t) :: c_strlen
+    end function c_strlen
+  end interface
+
+contains
+
+  ! C pointer to the options, or NULL when absent (the defaults).
+  function options_pointer(opt) result(p)
+    type(egg_options), intent(in), optional, target :: opt
+    type(c_ptr) :: p
+    p = c_null_ptr
+    if (present(opt)) p = c_loc(opt)
+  end function options_pointer
+
+  function egg_touching(s1, q1, s2, q2, opt, touching)
+    type(egg_shape), intent(in) :: s1, s2
+    type(egg_pose), intent(in) :: q1, q2
+    type(egg_options), intent(in), optional, target :: opt
+    integer(c_int), intent(out) :: touching
+    integer(c_int) :: egg_touching
+    egg_touching = c_touching(s1, q1, s2, q2, options_pointer(opt), touching)
+  end function egg_touching
+
+  function egg_contact_query(s1, q1, s2, q2, opt, out)
+    type(egg_shape), intent(in) :: s1, s2
+    type(egg_pose), intent(in) :: q1, q2
+    type(egg_options), intent(in), optional, target :: opt
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: egg_contact_query
+    egg_contact_query = c_contact_query(s1, q1, s2, q2, options_pointer(opt), out)
+  end function egg_contact_query
+
+  function egg_wall_query(s, q, origin, normal, opt, out)
+    type(egg_shape), intent(in) :: s
+    type(egg_pose), intent(in) :: q
+    real(c_double), intent(in) :: origin(2), normal(2)
+    type(egg_options), intent(in), optional, target :: opt
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: egg_wall_query
+    egg_wall_query = c_wall_query(s, q, origin, normal, options_pointer(opt), out)
+  end function egg_wall_query
+
+  ! A NUL-terminated static C string as a Fortran character value.
+  function from_c_string(p) result(text)
+    type(c_ptr), intent(in) :: p
+    character(len=:), allocatable :: text
+    character(kind=c_char), pointer :: chars(:)
+    integer :: i, n
+    if (.not. c_associated(p)) then
+      text = ''
+      return
+    end if
+    n = int(c_strlen(p))
+    call c_f_pointer(p, chars, [n])
+    allocate (character(len=n) :: text)
+    do i = 1, n
+      text(i:i) = chars(i)
+    end do
+  end function from_c_string
+
+  function egg_strerror(status) result(text)
+    integer(c_int), intent(in) :: status
+    character(len=:), allocatable :: text
+    text = from_c_string(c_strerror(status))
+  end function egg_strerror
+
+  function egg_version_string() result(text)
+    character(len=:), allocatable :: text
+    text = from_c_string(c_version_string())
+  end function egg_version_string
+
+end module eggcontact
