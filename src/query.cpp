@@ -103,6 +103,9 @@ struct AlongBoundary {
     // 1 + K xi < (1 - K)/2 lies beyond x = -a: no interior point.)
     template <class P>
     bool suspicious(const P &m) const { return EggB && 1.0 + M.KB * m.X < 0.5 * (1.0 - M.KB); }
+    // half-width in t of A's blunt face and its rounded edges, where sampling
+    // needs to be denser than uniform (K > 0.9), else 0
+    double blunt_face_width() const { return EggA && M.KA > 0.9 ? 4.0 * std::sqrt(2.0 * M.qA) : 0.0; }
 };
 
 // A candidate start of the Newton search.
@@ -130,15 +133,23 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
             second = st;
         }
     };
-    auto add_samples = [&](int n) {
-        const double h = 6.28318530717958647692 / n, ch = std::cos(h), sh = std::sin(h);
-        double sc = 1.0, ss = 0.0;
+    // n samples from t0 on, h apart
+    auto sample_arc = [&](int n, double t0, double h) {
+        const double ch = std::cos(h), sh = std::sin(h);
+        double sc = std::cos(t0), ss = std::sin(t0);
         for (int i = 0; i < n; ++i) {
             add(sc, ss);
             const double t = sc * ch - ss * sh;
             ss = ss * ch + sc * sh;
             sc = t;
         }
+    };
+    // the whole boundary, and (K near 1) the flat blunt face again, which
+    // spans only ~2 sqrt(2 (1 - K)) of t: a uniform grid in t could miss it
+    auto add_samples = [&](int n) {
+        sample_arc(n, 0.0, 6.28318530717958647692 / n);
+        const double w = obj.blunt_face_width();
+        if (w > 0.0) sample_arc(17, 3.14159265358979323846 - w, w / 8.0);
     };
     double c, s;
     unit(x1, y1, &c, &s);
@@ -432,6 +443,7 @@ struct WallHeight {
     }
     template <class P>
     bool suspicious(const P &) const { return false; }
+    double blunt_face_width() const { return 0.0; }
 };
 
 struct GslWallCtx {
