@@ -50,7 +50,9 @@ target_include_directories(eggcontact_objects PUBLIC
 # -ffp-contract=off: no fused multiply-add, so every CPU (and both clones of
 # the hot path, src/query.hpp) gives the same bits.
 set(EGG_PRIVATE_FLAGS -fno-exceptions -fno-rtti -fno-math-errno -ffp-contract=off -Wall -Wextra)
-target_compile_options(eggcontact_objects PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${EGG_PRIVATE_FLAGS}>)
+target_compile_options(eggcontact_objects PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${EGG_PRIVATE_FLAGS}>
+  # debug information changes no code; abidw/abidiff read the types from it
+  -g)
 target_link_libraries(eggcontact_objects PRIVATE GSL::gsl)
 
 add_library(eggcontact SHARED $<TARGET_OBJECTS:eggcontact_objects>)
@@ -60,6 +62,9 @@ target_include_directories(eggcontact PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(eggcontact PRIVATE GSL::gsl m)
+# only the egg_ functions (and the Fortran module's procedures) are exported:
+# hidden visibility in the sources, and nothing from static archives
+target_link_options(eggcontact PRIVATE -Wl,--exclude-libs,ALL)
 if(EGG_WITH_FORTRAN)
   # the module's own procedures need the Fortran runtime; Fortran users
   # find eggcontact.mod beside the library's targets
@@ -75,11 +80,48 @@ target_include_directories(eggcontact_static PUBLIC
 target_link_libraries(eggcontact_static PUBLIC GSL::gsl m)
 
 add_library(eggcontact::eggcontact ALIAS eggcontact)
+add_library(eggcontact::eggcontact_static ALIAS eggcontact_static)
 
-install(TARGETS eggcontact eggcontact_static
+# Install: libraries, header, module, CMake package, pkg-config file, all in
+# the GNUInstallDirs places.
+include(CMakePackageConfigHelpers)
+install(TARGETS eggcontact eggcontact_static EXPORT eggcontactTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/eggcontact.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(EGG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/eggcontact)
+install(EXPORT eggcontactTargets NAMESPACE eggcontact:: DESTINATION ${EGG_CMAKE_DIR})
+configure_package_config_file(cmake/eggcontactConfig.cmake.in ${CMAKE_BINARY_DIR}/eggcontactConfig.cmake
+                              INSTALL_DESTINATION ${EGG_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/eggcontactConfigVersion.cmake
+                                 COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/eggcontactConfig.cmake ${CMAKE_BINARY_DIR}/eggcontactConfigVersion.cmake
+        DESTINATION ${EGG_CMAKE_DIR})
+# pkg-config: the same template as the Makefile's.  Relocatable: the prefix
+# is found from the .pc file's own place (${pcfiledir}), so an install with
+# `cmake --install --prefix P` anywhere works; an absolute libdir or
+# includedir is written as it is, a relative one joined to the prefix.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(EGG_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  file(RELATIVE_PATH _up "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/root")
+  string(REGEX REPLACE "/$" "" _up "${_up}")
+  set(EGG_PC_PREFIX "\${pcfiledir}/${_up}")
+endif()
+foreach(_dir LIBDIR INCLUDEDIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${_dir}}")
+    set(EGG_PC_${_dir} "${CMAKE_INSTALL_${_dir}}")
+  else()
+    set(EGG_PC_${_dir} "\${prefix}/${CMAKE_INSTALL_${_dir}}")
+  endif()
+endforeach()
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/eggcontact.pc.in _pc)
+string(REPLACE "@PREFIX@" "${EGG_PC_PREFIX}" _pc "${_pc}")
+string(REPLACE "@LIBDIR@" "${EGG_PC_LIBDIR}" _pc "${_pc}")
+string(REPLACE "@INCLUDEDIR@" "${EGG_PC_INCLUDEDIR}" _pc "${_pc}")
+string(REPLACE "@VERSION@" "${PROJECT_VERSION}" _pc "${_pc}")
+file(WRITE ${CMAKE_BINARY_DIR}/eggcontact.pc "${_pc}")
+install(FILES ${CMAKE_BINARY_DIR}/eggcontact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(EGG_WITH_FORTRAN)
   # .mod files are compiler-specific: this one is for the compiler named here
   message(STATUS "eggcontact.mod for ${CMAKE_Fortran_COMPILER_ID} ${CMAKE_Fortran_COMPILER_VERSION}")

@@ -74,3 +74,12 @@ if(EGG_WITH_FORTRAN)
   target_link_libraries(test_fortran PRIVATE eggcontact)
   add_test(NAME test_fortran COMMAND test_fortran)
 endif()
+
+# Packaging: consumers of the installed tree, exported symbols, ABI.
+add_test(NAME consumers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run.sh ${CMAKE_BINARY_DIR}
+                                   ${PROJECT_SOURCE_DIR})
+add_test(NAME exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/symbols.sh
+                                          $<TARGET_FILE:eggcontact>)
+add_test(NAME abi_baseline COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/abi.sh $<TARGET_FILE:eggcontact>
+                                      ${PROJECT_SOURCE_DIR})
+set_tests_properties(abi_baseline PROPERTIES SKIP_RETURN_CODE 77)

@@ -160,6 +160,15 @@ contains
     call check(len(text) > 0, 'strerror of an unknown code')
     text = egg_version_string()
     call check(len(text) >= 5 .and. index(text, '.') > 0, 'version string')
+    ! the module's version constants are written by hand: they must not drift
+    call check(text == version_text(), 'EGG_VERSION_* of the module = the library''s version')
   end subroutine test_texts
+
+  function version_text() result(t)
+    character(len=:), allocatable :: t
+    character(len=32) :: buf
+    write (buf, '(i0,a,i0,a,i0)') EGG_VERSION_MAJOR, '.', EGG_VERSION_MINOR, '.', EGG_VERSION_PATCH
+    t = trim(buf)
+  end function version_text
 
 end program test_fortran

@@ -1,0 +1,10 @@
+# A project outside eggcontact that finds the installed package.
+cmake_minimum_required(VERSION 3.16)
+project(egg_consumer C)
+find_package(eggcontact 0 REQUIRED)
+add_executable(consumer ../consumer.c)
+target_link_libraries(consumer PRIVATE eggcontact::eggcontact)
+add_executable(consumer_static ../consumer.c)
+target_link_libraries(consumer_static PRIVATE eggcontact::eggcontact_static)
+set_target_properties(consumer_static PROPERTIES LINKER_LANGUAGE CXX)
+enable_language(CXX)
