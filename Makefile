@@ -78,7 +78,7 @@ $(STATIC): $(OBJECTS)
 
 $(SHARED): $(OBJECTS)
 	@mkdir -p $(@D)
-	$(CXX) -shared -Wl,-soname,$(SONAME) -o $@ $^ $(GSL_LIBS) $(FORTRAN_LIBS) -lm
+	$(CXX) -shared -Wl,-soname,$(SONAME) -Wl,--exclude-libs,ALL -o $@ $^ $(GSL_LIBS) $(FORTRAN_LIBS) -lm
 	ln -sf libeggcontact.so.$(VERSION) $(BUILD)/lib/$(SONAME)
 	ln -sf $(SONAME) $(BUILD)/lib/libeggcontact.so
 
