@@ -31,7 +31,9 @@ double slope_trampoline(double t, void *p) {
 // GSL would report through its handler here), nothing shared between threads.
 // The calls that can fail on bad arguments get none: lo < hi, the ends
 // straddle zero, the slope is finite, the tolerances are positive.
-double brent_root(const Objective1D &f, double lo, double hi, double tol, int max_iter, int *iters) {
+// *converged: the bracket got below `enough` (it aims at `tol`).
+double brent_root(const Objective1D &f, double lo, double hi, double tol, double enough, int max_iter, int *iters,
+                  bool *converged) {
     const gsl_root_fsolver_type *type = gsl_root_fsolver_brent;
     alignas(16) unsigned char state[512];
     if (type->size > sizeof state) return 0.5 * (lo + hi);  // not the GSL we were built for
@@ -46,11 +48,13 @@ double brent_root(const Objective1D &f, double lo, double hi, double tol, int ma
     solver.x_lower = lo;
     solver.x_upper = hi;
     solver.state = state;
+    *converged = false;
     if (gsl_root_fsolver_set(&solver, &fn, lo, hi) != GSL_SUCCESS) return 0.5 * (lo + hi);
     for (int i = 0; i < max_iter; ++i) {
         ++*iters;
         if (gsl_root_fsolver_iterate(&solver) != GSL_SUCCESS) break;
         const double a = gsl_root_fsolver_x_lower(&solver), b = gsl_root_fsolver_x_upper(&solver);
+        *converged = gsl_root_test_interval(a, b, enough, 0.0) == GSL_SUCCESS;
         if (gsl_root_test_interval(a, b, tol, 0.0) == GSL_SUCCESS) break;
     }
     return gsl_root_fsolver_root(&solver);
@@ -58,7 +62,7 @@ double brent_root(const Objective1D &f, double lo, double hi, double tol, int ma
 
 }  // namespace
 
-Minimum gsl_minimize(const Objective1D &f, int samples, double tol, int max_iter) {
+Minimum gsl_minimize(const Objective1D &f, int samples, double tol, double enough, int max_iter) {
     Minimum best{1.0, 0.0, 0.0, 0.0, 0.0, 0, true};
     const double h = kTwoPi / samples;
     double X, Y;
@@ -82,9 +86,10 @@ Minimum gsl_minimize(const Objective1D &f, int samples, double tol, int max_iter
         ++best.evaluations;
         if (dprev < 0.0 && d >= 0.0) {  // a minimum in [t - h, t]
             int it = 0;
-            consider(brent_root(f, t - h, t, tol, max_iter, &it));
+            bool ok = false;
+            consider(brent_root(f, t - h, t, tol, enough, max_iter, &it, &ok));
             best.evaluations += it;
-            if (it >= max_iter) best.converged = false;
+            if (!ok) best.converged = false;
         }
         dprev = d;
     }

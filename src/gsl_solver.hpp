@@ -15,7 +15,8 @@ struct Objective1D {
 };
 
 // Global minimum over t in [0, 2 pi) from `samples` grid points, each
-// bracket polished to tol in t by Brent (at most max_iter iterations each).
-Minimum gsl_minimize(const Objective1D &f, int samples, double tol, int max_iter);
+// bracket polished by Brent towards tol in t (at most max_iter iterations
+// each); a bracket that stays wider than `enough` counts as not converged.
+Minimum gsl_minimize(const Objective1D &f, int samples, double tol, double enough, int max_iter);
 
 }  // namespace egg

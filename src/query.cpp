@@ -27,6 +27,11 @@ inline void unit(double x, double y, double *c, double *s) {
     *s = y * r;
 }
 
+// `samples` asking for starts spaced by arc length (in the other egg's
+// scaled frame: a twentieth of its size), however the boundary is
+// parametrised: the second look when an overlap is certain but hidden.
+constexpr int kDenseSamples = -1;
+
 // The two particular points, in egg 2's local frame.
 struct GpResult {
     bool touching;
@@ -75,7 +80,7 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
         if (m2.g < 0.0) {  // the first search missed the overlap
             r.touching = true;
             if (level == Level::kTouching) return r;
-            const Minimum again = search1(true, m2.X, m2.Y, u1x, u1y, goal, 256);
+            const Minimum again = search1(true, m2.X, m2.Y, u1x, u1y, goal, kDenseSamples);
             r.evaluations += again.evaluations;
             if (again.g < m1.g) m1 = again;
             r.converged = m1.converged && m2.converged;
@@ -84,8 +89,16 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
     if (!r.touching || level == Level::kTouching) return r;
     r.p1x = m1.X;
     r.p1y = m1.Y;
-    const Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
+    Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
     r.evaluations += m2.evaluations;
+    // Egg 1's boundary enters egg 2; unless egg 1 lies inside egg 2 the
+    // boundaries cross, and egg 2's enters egg 1 as well: a positive P2 then
+    // means a missed valley, searched for densely (rare).
+    if (!(m2.g < 0.0) && m1.g < 0.0 && !inside(s2, c1x, c1y)) {
+        const Minimum again = search2(true, m1.X, m1.Y, u2x, u2y, goal, kDenseSamples);
+        r.evaluations += again.evaluations;
+        if (again.g < m2.g) m2 = again;
+    }
     r.converged = r.converged && m2.converged;
     T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
     return r;
@@ -126,12 +139,14 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     Start first{}, second{};  // the best start, and the best one off the ghost lines otherwise
     auto add = [&](double c, double s) {
         const Start st{obj(c, s), c, s};
+        const double speed = norm2(st.e.X1, st.e.Y1);
         if (st.e.g < first.e.g) {
             if (!obj.suspicious(first.e)) second = first;
             first = st;
         } else if (st.e.g < second.e.g && !obj.suspicious(st.e)) {
             second = st;
         }
+        return speed;
     };
     // n samples from t0 on, h apart
     auto sample_arc = [&](int n, double t0, double h) {
@@ -151,6 +166,17 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
         const double w = obj.blunt_face_width();
         if (w > 0.0) sample_arc(17, 3.14159265358979323846 - w, w / 8.0);
     };
+    auto add_dense = [&]() {
+        double sc = 1.0, ss = 0.0, t = 0.0;
+        for (int i = 0; i < 4096 && t < 6.28318530717958647692; ++i) {
+            const double speed = add(sc, ss);
+            const double h = speed > 0.0 ? min2(max2(0.05 / speed, 2e-4), 0.05) : 0.05;
+            const double ch = std::cos(h), sh = std::sin(h), c0 = sc;
+            sc = c0 * ch - ss * sh;
+            ss = ss * ch + c0 * sh;
+            t += h;
+        }
+    };
     double c, s;
     unit(x1, y1, &c, &s);
     first = Start{obj(c, s), c, s};
@@ -160,10 +186,11 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     // short step towards a minimum is near one: the other starts are for the
     // rest, and for pairs with several valleys.
     const bool near_min = first.e.g2 > 0.0 && std::fabs(first.e.g1) < 0.5 * first.e.g2;
-    if (!(first.e.g < 0.0 || near_min) || samples > 0) {
+    if (!(first.e.g < 0.0 || near_min) || samples != 0) {
         unit(x2, y2, &c, &s);
         if (c != first.c || s != first.s) add(c, s);
-        if (samples > 0) add_samples(samples);
+        if (samples == kDenseSamples) add_dense();
+        else if (samples > 0) add_samples(samples);
     }
     Minimum m = newton_minimize(obj, first.e, first.c, first.s, set.tol, set.max_iter, goal);
     if (m.converged && !obj.suspicious(m)) return m;
@@ -204,7 +231,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     // back in its plain frame.)
     auto starts = [&](const egg_shape &A, const egg_shape &B, const auto &along, bool hint, double hx, double hy,
                       double ux, double uy, Goal goal, int at_least) {
-        const int n = samples > at_least ? samples : at_least;
+        const int n = at_least == kDenseSamples ? kDenseSamples : (samples > at_least ? samples : at_least);
         Minimum m;
         if (hint) {
             const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
@@ -273,10 +300,20 @@ double gsl_pair_slope(const void *p, double t) {
 
 // Grid fine enough that no two minima of the potential share a cell: finer
 // for elongated eggs and for very different sizes.
+// Newton's last step below tol leaves an error of about tol^2; Brent's
+// bracket below tol leaves about tol.  Comparable accuracy from both (so that
+// EGG_SOLVER_CHECKED compares like with like) needs Brent's bracket at tol^2,
+// floored at 1e-12 rad (points to 1e-12 of the size, far inside the stated
+// accuracy; tighter brackets stall on rounding near a kink).
+inline double gsl_tolerance(const Settings &set) { return max2(set.tol * set.tol, 1e-12); }
+
 int gsl_samples(const egg_shape &A, const egg_shape &B) {
     const double size = A.rbound > B.rbound ? A.rbound / B.rbound : B.rbound / A.rbound;
-    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size);
-    return n > 4096.0 ? 4096 : static_cast<int>(n);
+    // ... and for K near 1, some 40 samples across the flat blunt face, which
+    // spans only 2 sqrt(2 (1 - K)) of t
+    const double face = 90.0 / std::sqrt(1.0 - max2(A.K, B.K));
+    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size) + (max2(A.K, B.K) > 0.9 ? face : 0.0);
+    return n > 8192.0 ? 8192 : static_cast<int>(n);
 }
 
 EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level,
@@ -287,10 +324,10 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     const Objective1D f2{&gsl_pair_value, &gsl_pair_slope, &ctx2};
     const int n = gsl_samples(s1, s2);
     auto search1 = [&](bool, double, double, double, double, Goal, int) {
-        return gsl_minimize(f1, n, set.tol, set.max_iter);
+        return gsl_minimize(f1, n, gsl_tolerance(set), set.tol, set.max_iter);
     };
     auto search2 = [&](bool, double, double, double, double, Goal, int) {
-        return gsl_minimize(f2, n, set.tol, set.max_iter);
+        return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter);
     };
     return gp_solve(s1, s2, T12, T21, level, false, search1, search2);
 }
@@ -491,14 +528,14 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
     const GslWallCtx ctx{&s, vx, vy, w0};
     const Objective1D f{&gsl_wall_value, &gsl_wall_slope, &ctx};
     if (set.solver == EGG_SOLVER_GSL) {
-        m = gsl_minimize(f, 128, set.tol, set.max_iter);
+        m = gsl_minimize(f, 128, gsl_tolerance(set), set.tol, set.max_iter);
     } else {
         m = s.kind == EGG_KIND_EGG ? wall_newton<true>(s, vx, vy, w0, set) : wall_newton<false>(s, vx, vy, w0, set);
     }
     evaluations = m.evaluations;
     if (!m.converged) status = EGG_ENOCONV;
     if (set.solver == EGG_SOLVER_CHECKED) {
-        const Minimum g = gsl_minimize(f, 128, set.tol, set.max_iter);
+        const Minimum g = gsl_minimize(f, 128, gsl_tolerance(set), set.tol, set.max_iter);
         evaluations += g.evaluations;
         const double ov_n = m.g < 0.0 ? -m.g : 0.0, ov_g = g.g < 0.0 ? -g.g : 0.0;
         if ((m.g < 0.0) != (g.g < 0.0) || std::fabs(ov_n - ov_g) > set.check_tol * s.b) status = EGG_EMISMATCH;

@@ -31,6 +31,7 @@ egg_cmocka_test(test_shapes)
 egg_cmocka_test(test_contact)
 egg_cmocka_test(test_wall)
 egg_cmocka_test(test_solvers GSL::gsl Threads::Threads)
+egg_cmocka_test(test_properties)
 
 # The public header is plain C89 and also C++.
 add_library(test_header_c89 OBJECT header_c89.c)

@@ -1,0 +1,204 @@
+/* Robustness at the extremes: the extreme-parameter grid against the
+ * reference and the GSL path, continuity sweeps through a contact, and the
+ * symmetries (mirror, scaling). */
+#include "common.h"
+
+/* K near 0 and near 1, a/b and b/a up to 20, sizes 1e-6 and 1e3, 1e6 sizes
+   from the origin, overlaps from 1e-12 to 0.5 of b and near misses: every
+   answer agrees with the brute-force reference and with EGG_SOLVER_CHECKED. */
+static void test_extreme_grid(void **state) {
+    const double Ks[] = {1e-12, 1e-9, 1e-6, 0.99, 0.999, 0.9999};
+    const double shapes[] = {1.0, 5.0, 20.0, 1.0 / 5.0, 1.0 / 20.0}; /* a/b */
+    const double scales[] = {1e-6, 1e3};
+    const double offsets[] = {0.0, 1e6};
+    const double depths[] = {1e-12, 1e-8, 1e-4, 0.1, 0.5, -1e-6, -1e-2}; /* of b; < 0: apart */
+    const egg_options checked = options_with(EGG_SOLVER_CHECKED);
+    test_rng r = {41};
+    accuracy acc;
+    size_t i, j, k, l;
+    int mismatches = 0;
+    (void)state;
+    memset(&acc, 0, sizeof acc);
+    for (i = 0; i < sizeof Ks / sizeof Ks[0]; ++i)
+        for (j = 0; j < sizeof shapes / sizeof shapes[0]; ++j)
+            for (k = 0; k < 2; ++k)
+                for (l = 0; l < 6; ++l) { /* 2 offsets x 3 depths */
+                    const double d = depths[(i + 3 * j + 5 * k + l) % 7];
+                    test_pair p;
+                    egg_shape s1, s2;
+                    egg_contact c;
+                    double phi = rng_range(&r, 0, 6.283185307179586), dist, bmin;
+                    p.K1 = Ks[i];
+                    p.K2 = Ks[(i + 1 + j) % 6];
+                    p.a1 = scales[k] * sqrt(shapes[j]);
+                    p.b1 = scales[k] / sqrt(shapes[j]);
+                    p.a2 = scales[k] * rng_range(&r, 0.5, 2.0) * sqrt(shapes[(j + 2) % 5]);
+                    p.b2 = p.a2 / shapes[(j + 2) % 5];
+                    make_shapes(&p, &s1, &s2);
+                    p.q1.x = offsets[l % 2] * scales[k];
+                    p.q1.y = -0.5 * offsets[l % 2] * scales[k];
+                    p.q1.theta = rng_range(&r, -3.2, 3.2);
+                    p.q2.theta = rng_range(&r, -3.2, 3.2);
+                    dist = contact_distance(&s1, &p.q1, &s2, p.q2, cos(phi), sin(phi));
+                    bmin = fmin(p.b1, p.b2);
+                    p.delta = -d * bmin;
+                    p.q2.x = p.q1.x + (dist + p.delta) * cos(phi);
+                    p.q2.y = p.q1.y + (dist + p.delta) * sin(phi);
+                    check_against_reference(&p, NULL, &acc);
+                    if (egg_contact_query(&s1, &p.q1, &s2, &p.q2, &checked, &c) != EGG_OK) mismatches++;
+                }
+    print_message("extreme grid: %d mismatches between Newton and GSL\n", mismatches);
+    assert_accuracy(&acc, "extreme grid");
+    assert_int_equal(mismatches, 0);
+}
+
+/* Slide egg 2 head on through the first contact: touching flips once, the
+   overlap grows monotonically, point and normal move continuously. */
+static void test_slide_through_contact(void **state) {
+    test_rng r = {42};
+    int trial;
+    (void)state;
+    for (trial = 0; trial < 40; ++trial) {
+        test_pair p;
+        egg_shape s1, s2;
+        egg_contact prev, c;
+        double phi = rng_range(&r, 0, 6.283185307179586), ux = cos(phi), uy = sin(phi), d0, bmin, step;
+        int k, flips = 0;
+        random_shape(&r, &PAIRS_DEFAULT, &p.a1, &p.b1, &p.K1);
+        random_shape(&r, &PAIRS_DEFAULT, &p.a2, &p.b2, &p.K2);
+        make_shapes(&p, &s1, &s2);
+        p.q1.x = p.q1.y = 0.0;
+        p.q1.theta = rng_range(&r, -3.2, 3.2);
+        p.q2.theta = rng_range(&r, -3.2, 3.2);
+        d0 = contact_distance(&s1, &p.q1, &s2, p.q2, ux, uy);
+        bmin = fmin(p.b1, p.b2);
+        step = 0.1 * bmin / 400;
+        memset(&prev, 0, sizeof prev);
+        for (k = 0; k <= 400; ++k) {
+            double dist = d0 + 0.05 * bmin - k * step;
+            p.q2.x = dist * ux;
+            p.q2.y = dist * uy;
+            assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &c), EGG_OK);
+            assert_true(all_finite(&c));
+            if (k > 0 && c.touching != prev.touching) flips++;
+            if (k > 0 && c.touching && prev.touching) {
+                assert_true(c.overlap >= prev.overlap - 1e-12 * bmin);
+                assert_true(hypot(c.point[0] - prev.point[0], c.point[1] - prev.point[1]) < 20.0 * step + 1e-9 * bmin);
+                assert_true(hypot(c.normal[0] - prev.normal[0], c.normal[1] - prev.normal[1]) < 200.0 * step / bmin + 1e-6);
+            }
+            prev = c;
+        }
+        assert_int_equal(flips, 1);
+        assert_int_equal(prev.touching, 1);
+    }
+}
+
+/* Turn egg 2 about its mass centre while touching: the overlap and the
+   contact change continuously with the angle. */
+static void test_rotate_through_contact(void **state) {
+    test_rng r = {43};
+    int trial;
+    (void)state;
+    for (trial = 0; trial < 40; ++trial) {
+        test_pair p;
+        egg_shape s1, s2;
+        egg_contact prev, c;
+        double dth = 0.002, size;
+        int k;
+        random_pair(&r, PAIR_MODERATE, &PAIRS_DEFAULT, &p);
+        make_shapes(&p, &s1, &s2);
+        size = fmax(p.a2, p.b2);
+        memset(&prev, 0, sizeof prev);
+        for (k = 0; k <= 200; ++k) {
+            egg_pose q2 = p.q2;
+            q2.theta += k * dth;
+            assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &q2, NULL, &c), EGG_OK);
+            assert_true(all_finite(&c));
+            if (k > 0 && c.touching && prev.touching) {
+                assert_true(fabs(c.overlap - prev.overlap) < 5.0 * dth * size);
+                assert_true(hypot(c.point[0] - prev.point[0], c.point[1] - prev.point[1]) < 20.0 * dth * size);
+            }
+            prev = c;
+        }
+    }
+}
+
+/* Mirror the pair in the x axis: (x, y, theta) -> (x, -y, -theta).  The egg
+   is symmetric about its own axis, so the answer is the mirrored answer. */
+static void test_mirror(void **state) {
+    test_rng r = {44};
+    int i;
+    (void)state;
+    for (i = 0; i < 600; ++i) {
+        test_pair p, m;
+        egg_shape s1, s2;
+        egg_contact c, cm;
+        double amax;
+        random_pair(&r, i % 3, &PAIRS_DEFAULT, &p);
+        make_shapes(&p, &s1, &s2);
+        m = p;
+        m.q1.y = -p.q1.y;
+        m.q1.theta = -p.q1.theta;
+        m.q2.y = -p.q2.y;
+        m.q2.theta = -p.q2.theta;
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &c), EGG_OK);
+        assert_int_equal(egg_contact_query(&s1, &m.q1, &s2, &m.q2, NULL, &cm), EGG_OK);
+        if (c.touching != cm.touching) {
+            assert_true(fabs(p.delta) < 1e-5 * fmin(p.b1, p.b2)); /* only a graze may flip */
+            continue;
+        }
+        if (!c.touching) continue;
+        amax = fmax(p.a1, p.a2);
+        assert_true(fabs(c.overlap - cm.overlap) <= 2e-9 * fmin(p.b1, p.b2) + 2e-6 * c.overlap);
+        assert_true(hypot(c.point[0] - cm.point[0], c.point[1] + cm.point[1]) <= 2e-9 * amax);
+        assert_true(hypot(c.normal[0] - cm.normal[0], c.normal[1] + cm.normal[1]) <= 1e-6);
+    }
+}
+
+/* Scale every length by lambda: the overlap and the points scale with it. */
+static void test_scaling(void **state) {
+    const double lambdas[] = {1e-6, 7.25, 1e3};
+    test_rng r = {45};
+    int i;
+    (void)state;
+    for (i = 0; i < 600; ++i) {
+        const double L = lambdas[i % 3];
+        test_pair p;
+        egg_shape s1, s2, t1, t2;
+        egg_pose u1, u2;
+        egg_contact c, cs;
+        double amax;
+        random_pair(&r, i % 3, &PAIRS_DEFAULT, &p);
+        make_shapes(&p, &s1, &s2);
+        assert_int_equal(egg_shape_init(&t1, L * p.a1, L * p.b1, p.K1), EGG_OK);
+        assert_int_equal(egg_shape_init(&t2, L * p.a2, L * p.b2, p.K2), EGG_OK);
+        u1 = p.q1;
+        u2 = p.q2;
+        u1.x *= L;
+        u1.y *= L;
+        u2.x *= L;
+        u2.y *= L;
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &c), EGG_OK);
+        assert_int_equal(egg_contact_query(&t1, &u1, &t2, &u2, NULL, &cs), EGG_OK);
+        if (c.touching != cs.touching) {
+            assert_true(fabs(p.delta) < 1e-5 * fmin(p.b1, p.b2));
+            continue;
+        }
+        if (!c.touching) continue;
+        amax = fmax(p.a1, p.a2);
+        assert_true(fabs(L * c.overlap - cs.overlap) <= L * (2e-9 * fmin(p.b1, p.b2) + 2e-6 * c.overlap));
+        assert_true(hypot(L * c.point[0] - cs.point[0], L * c.point[1] - cs.point[1]) <= 2e-9 * L * amax);
+        assert_true(hypot(c.normal[0] - cs.normal[0], c.normal[1] - cs.normal[1]) <= 1e-6);
+    }
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_extreme_grid),
+        cmocka_unit_test(test_slide_through_contact),
+        cmocka_unit_test(test_rotate_through_contact),
+        cmocka_unit_test(test_mirror),
+        cmocka_unit_test(test_scaling),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
