@@ -56,7 +56,7 @@ STATIC := $(BUILD)/lib/libeggcontact.a
 SONAME := libeggcontact.so.$(VERSION_MAJOR)
 SHARED := $(BUILD)/lib/libeggcontact.so.$(VERSION)
 
-.PHONY: all lib examples demo test bench install clean deps
+.PHONY: all lib examples demo test bench install clean deps sanitize fuzz
 .DELETE_ON_ERROR:
 
 all: lib
@@ -111,6 +111,40 @@ bench: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(CMAKE_BUILD) -j 2 --target egg_bench
 	$(CMAKE_BUILD)/bench/egg_bench
+
+# The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer, and the
+# threaded test under ThreadSanitizer (CI runs both).  The packaging tests
+# (install, symbols, ABI) and the timing smoke test are for the plain build.
+SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+sanitize: deps
+	cmake -S . -B $(BUILD)/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS="$(SAN_FLAGS)" \
+	    -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_Fortran_FLAGS="$(SAN_FLAGS)" \
+	    -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SAN_FLAGS)"
+	cmake --build $(BUILD)/asan -j 2
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(BUILD)/asan \
+	    --output-on-failure -j 2 -E "consumers|exported_symbols|abi_baseline|clones_same_bits|bench_quick"
+	# (without the ifunc clones: their resolver runs in the loader, before
+	# ThreadSanitizer's runtime is up, and crashes instrumented)
+	cmake -S . -B $(BUILD)/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEGG_WITH_FORTRAN=OFF \
+	    -DCMAKE_C_FLAGS="-fsanitize=thread" -DCMAKE_CXX_FLAGS="-fsanitize=thread -DEGG_NO_CLONES" \
+	    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread"
+	cmake --build $(BUILD)/tsan -j 2 --target test_solvers
+	TSAN_OPTIONS=halt_on_error=1 ctest --test-dir $(BUILD)/tsan --output-on-failure -R test_solvers
+
+# A bounded libFuzzer run (clang) over every public call, from the seed corpus
+# in fuzz/corpus; new inputs go to a scratch directory, not into the repo.
+FUZZ_SECONDS ?= 60
+FUZZ_FLAGS := -O2 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+fuzz: deps
+	@mkdir -p $(BUILD)/fuzz/obj $(BUILD)/fuzz/new
+	for f in $(SOURCES); do clang++ -std=c++17 $(subst fuzzer,fuzzer-no-link,$(FUZZ_FLAGS)) -fno-exceptions -fno-rtti \
+	    -ffp-contract=off -Iinclude $(GSL_CFLAGS) -c $$f -o $(BUILD)/fuzz/obj/$$(basename $$f .cpp).o || exit 1; done
+	clang $(FUZZ_FLAGS) -Iinclude -c fuzz/fuzz_api.c -o $(BUILD)/fuzz/obj/fuzz_api.o
+	clang++ $(FUZZ_FLAGS) $(BUILD)/fuzz/obj/*.o $(GSL_LIBS) -lm -o $(BUILD)/fuzz/fuzz_api
+	@st=0; $(BUILD)/fuzz/fuzz_api -max_total_time=$(FUZZ_SECONDS) -timeout=10 -print_final_stats=1 \
+	    -artifact_prefix=$(BUILD)/fuzz/ $(BUILD)/fuzz/new fuzz/corpus > $(BUILD)/fuzz/log 2>&1 || st=$$?; \
+	    if [ $$st -ne 0 ]; then tail -n 40 $(BUILD)/fuzz/log; echo "fuzz: FAILED (exit $$st)"; exit 1; fi; \
+	    grep -E "^Done|number_of_executed_units" $(BUILD)/fuzz/log; echo "fuzz: no crash, sanitizer report, hang or broken result"
 
 install: lib
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig

@@ -76,7 +76,7 @@ typedef struct egg_pose {
 /* Solver options.  Start from egg_options_default. */
 typedef struct egg_options {
     int solver;          /* EGG_SOLVER_NEWTON, EGG_SOLVER_GSL or EGG_SOLVER_CHECKED */
-    int max_iter;        /* iterations allowed to one particular-point search (>= 1) */
+    int max_iter;        /* iterations allowed to one particular-point search (1 to 100000) */
     double tol;          /* convergence tolerance on the boundary parameter t (rad, > 0) */
     double check_tol;    /* EGG_SOLVER_CHECKED: largest overlap difference accepted,
                             relative to min(b1, b2) (>= 0) */

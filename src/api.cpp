@@ -16,6 +16,8 @@ bool finite_pose(const egg_pose *q) {
 
 bool finite2(const double *v) { return v != nullptr && std::isfinite(v[0]) && std::isfinite(v[1]); }
 
+constexpr int kMaxIterLimit = 100000;
+
 // The settings of egg_options_default.
 constexpr egg::Settings kDefaults{EGG_SOLVER_NEWTON, 50, 1e-7, 1e-6};
 
@@ -27,8 +29,9 @@ bool read_options(const egg_options *o, egg::Settings *set) {
     }
     if (o->solver != EGG_SOLVER_NEWTON && o->solver != EGG_SOLVER_GSL && o->solver != EGG_SOLVER_CHECKED)
         return false;
-    if (o->max_iter < 1 || !(o->tol > 0.0) || !std::isfinite(o->tol) || !(o->check_tol >= 0.0) ||
-        !std::isfinite(o->check_tol))
+    // max_iter is bounded so that no setting can make a query run away
+    if (o->max_iter < 1 || o->max_iter > kMaxIterLimit || !(o->tol > 0.0) || !std::isfinite(o->tol) ||
+        !(o->check_tol >= 0.0) || !std::isfinite(o->check_tol))
         return false;
     *set = egg::Settings{o->solver, o->max_iter, o->tol, o->check_tol};
     return true;
@@ -70,7 +73,7 @@ int egg_precheck(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, c
     const double dx = q1->x - q2->x, dy = q1->y - q2->y, r = s1->rcheck + s2->rcheck;
     // Kept to a few instructions: the full query checks the fingerprint; here
     // a shape that egg_shape_init never filled (kind not 1..3) answers 1.
-    const bool made = static_cast<unsigned>(s1->kind - 1) < 3u && static_cast<unsigned>(s2->kind - 1) < 3u;
+    const bool made = static_cast<unsigned>(s1->kind) - 1u < 3u && static_cast<unsigned>(s2->kind) - 1u < 3u;
     // The comparisons answer 1 for NaN and Inf too.
     const double d2 = dx * dx + dy * dy;
     return !(made && d2 > r * r && d2 <= DBL_MAX);
@@ -112,7 +115,8 @@ const char *egg_strerror(int status) {
     case EGG_OK: return "success";
     case EGG_EINVAL:
         return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], K not in [0, 1), "
-               "a shape not made by egg_shape_init, or bad options";
+               "a shape not made by egg_shape_init, or bad options (solver unknown, max_iter not in "
+               "[1, 100000], tol not > 0, check_tol < 0)";
     case EGG_ENOCONV: return "solver did not converge within max_iter; the result is its best estimate";
     case EGG_EMISMATCH: return "EGG_SOLVER_CHECKED: the Newton and GSL solvers disagree beyond check_tol";
     case EGG_ERANGE: return "output buffer too small; the count needed is reported";

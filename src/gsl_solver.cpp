@@ -48,6 +48,13 @@ double brent_root(const Objective1D &f, double lo, double hi, double tol, double
     solver.x_lower = lo;
     solver.x_upper = hi;
     solver.state = state;
+    // GSL would report ends that do not straddle zero through the error
+    // handler (by default: abort the host).  The grid saw a sign change, but
+    // a slope within rounding of zero can read otherwise now: then either end
+    // is the minimum, to the grid's resolution.
+    const double fl = slope_trampoline(lo, &call), fh = slope_trampoline(hi, &call);
+    *converged = true;
+    if ((fl < 0.0 && fh < 0.0) || (fl > 0.0 && fh > 0.0)) return fl > 0.0 ? lo : hi;
     *converged = false;
     if (gsl_root_fsolver_set(&solver, &fn, lo, hi) != GSL_SUCCESS) return 0.5 * (lo + hi);
     for (int i = 0; i < max_iter; ++i) {
@@ -80,18 +87,20 @@ Minimum gsl_minimize(const Objective1D &f, int samples, double tol, double enoug
     };
     double d0 = f.slope(f.ctx, 0.0);
     double dprev = d0;
+    double tprev = 0.0;
     for (int i = 1; i <= samples; ++i) {
         const double t = i * h;
         const double d = i == samples ? d0 : f.slope(f.ctx, t);
         ++best.evaluations;
-        if (dprev < 0.0 && d >= 0.0) {  // a minimum in [t - h, t]
+        if (dprev < 0.0 && d >= 0.0) {  // a minimum in [tprev, t]
             int it = 0;
             bool ok = false;
-            consider(brent_root(f, t - h, t, tol, enough, max_iter, &it, &ok));
+            consider(brent_root(f, tprev, t, tol, enough, max_iter, &it, &ok));
             best.evaluations += it;
             if (!ok) best.converged = false;
         }
         dprev = d;
+        tprev = t;
     }
     if (!have) consider(0.0);  // a constant objective: any point is a minimum
     return best;

@@ -211,7 +211,7 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
 // starts can tell apart, and for K > 0.9, whose potential is nearly flat
 // behind the flattened blunt end.  Rounder, milder pairs need none.
 inline int start_samples(const egg_shape &A, const egg_shape &B) {
-    const double r = max2(A.aspect, B.aspect);
+    const double r = min2(max2(A.aspect, B.aspect), 64.0);  // (beyond a/b = 64: 512 starts, no more)
     const int n = r <= 3.0 ? 0 : 8 * static_cast<int>(std::ceil(r));
     return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
 }

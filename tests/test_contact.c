@@ -353,7 +353,7 @@ static void test_bad_input(void **state) {
     assert_int_equal(egg_precheck(&s, &qnan, &s, &q2), 1);
     assert_int_equal(egg_precheck(&s, &q, &s, &qinf), 1);
     /* bad options */
-    for (k = 0; k < 7; ++k) {
+    for (k = 0; k < 8; ++k) {
         egg_options_default(&o);
         if (k == 0) o.solver = 3;
         if (k == 1) o.solver = -1;
@@ -362,6 +362,7 @@ static void test_bad_input(void **state) {
         if (k == 4) o.tol = NAN;
         if (k == 5) o.check_tol = -1.0;
         if (k == 6) o.tol = INFINITY;
+        if (k == 7) o.max_iter = 100001;
         assert_int_equal(egg_contact_query(&s, &q, &s, &q2, &o, &c), EGG_EINVAL);
         assert_int_equal(egg_touching(&s, &q, &s, &q2, &o, &t), EGG_EINVAL);
     }

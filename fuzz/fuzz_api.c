@@ -1,0 +1,88 @@
+/* libFuzzer harness: arbitrary bytes as the doubles and ints of every public
+ * call (NaN, Inf, denormals, huge values, K = 1 - eps, NULL options all
+ * reachable).  It aborts on a result that breaks the contract: a NaN or Inf
+ * with EGG_OK, a touching flag other than 0/1, a non-unit normal, a negative
+ * overlap, or a pre-check that says "apart" for a pair the query finds
+ * touching.  Crashes, sanitizer reports and hangs are libFuzzer's to catch.
+ *   make fuzz                       (a bounded run, as in CI)
+ *   build/fuzz/fuzz_api fuzz/corpus (open-ended) */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "eggcontact.h"
+
+typedef struct input {
+    double shape[6];      /* a1 b1 K1 a2 b2 K2 */
+    double pose[6];       /* x1 y1 theta1 x2 y2 theta2 */
+    double wall[4];       /* origin, normal */
+    double tol, check_tol;
+    int32_t solver, max_iter;
+    uint8_t flags;        /* bit 0: pass options; bit 2: K = 1 - tiny; all bits: metrics (slow) */
+} input;
+
+static int finite_contact(const egg_contact *c) {
+    const double *v = &c->overlap;
+    int i;
+    for (i = 0; i < 9; ++i)
+        if (!isfinite(v[i])) return 0;
+    return 1;
+}
+
+static void check_contact(int st, const egg_contact *c) {
+    if (st != EGG_OK && st != EGG_ENOCONV && st != EGG_EMISMATCH && st != EGG_EINVAL) abort();
+    if (c->status != st) abort();
+    if (st == EGG_EINVAL) return;
+    if (!finite_contact(c)) abort();
+    if (c->touching != 0 && c->touching != 1) abort();
+    if (c->overlap < 0.0) abort();
+    if (c->touching && fabs(hypot(c->normal[0], c->normal[1]) - 1.0) > 1e-9) abort();
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    input in;
+    egg_shape s1, s2;
+    egg_options opt;
+    egg_contact c;
+    egg_pose q1, q2;
+    int st1, st2, st, t = 0, pre;
+    const egg_options *o;
+    memset(&in, 0, sizeof in);
+    memcpy(&in, data, size < sizeof in ? size : sizeof in);
+    if (in.flags & 4) in.shape[2] = 1.0 - ldexp(1.0, -52 + (in.max_iter & 7));
+    st1 = egg_shape_init(&s1, in.shape[0], in.shape[1], in.shape[2]);
+    st2 = egg_shape_init(&s2, in.shape[3], in.shape[4], in.shape[5]);
+    if (st1 != EGG_OK) memset(&s1, 0, sizeof s1); /* a shape never made: must be refused */
+    if (st2 != EGG_OK) memset(&s2, 0, sizeof s2);
+    q1.x = in.pose[0]; q1.y = in.pose[1]; q1.theta = in.pose[2];
+    q2.x = in.pose[3]; q2.y = in.pose[4]; q2.theta = in.pose[5];
+    egg_options_default(&opt);
+    opt.solver = (int)((uint32_t)in.solver % 4u); /* 3: an invalid solver */
+    opt.max_iter = in.max_iter % 200; /* keep runs short; larger ones only cost time */
+    opt.tol = in.tol;
+    opt.check_tol = in.check_tol;
+    o = (in.flags & 1) ? &opt : NULL;
+
+    if (in.flags == 0xff) {
+        egg_metrics m;
+        if (egg_shape_metrics(&s1, &m) == EGG_OK) {
+            const double *v = &m.area;
+            int i;
+            for (i = 0; i < 9; ++i)
+                if (!isfinite(v[i])) abort();
+        }
+    }
+    pre = egg_precheck(&s1, &q1, &s2, &q2);
+    if (pre != 0 && pre != 1) abort();
+    st = egg_touching(&s1, &q1, &s2, &q2, o, &t);
+    if (st != EGG_EINVAL && t != 0 && t != 1) abort();
+    st = egg_contact_query(&s1, &q1, &s2, &q2, o, &c);
+    check_contact(st, &c);
+    if (st != EGG_EINVAL && c.touching && pre == 0) abort(); /* a pre-check false negative */
+    if ((st1 != EGG_OK || st2 != EGG_OK) && st != EGG_EINVAL) abort();
+    st = egg_wall_query(&s1, &q1, in.wall, in.wall + 2, o, &c);
+    check_contact(st, &c);
+    if (egg_strerror(st) == NULL || egg_strerror((int)in.max_iter) == NULL) abort();
+    return 0;
+}
