@@ -52,6 +52,63 @@ static void test_extreme_grid(void **state) {
     assert_int_equal(mismatches, 0);
 }
 
+/* Named configurations against the reference and the GSL path: coincident
+   poses, one egg inside the other, tip to tip, blunt to blunt, a tip into
+   the flank by the blunt end, and a graze past the ghost zone at K near 1
+   (placed at first contact, then pushed in or held off by a little). */
+static void test_named_configurations(void **state) {
+    const double pi = TEST_PI;
+    const egg_options checked = options_with(EGG_SOLVER_CHECKED);
+    /* a1 b1 K1 th1, a2 b2 K2 th2, approach direction, how far in (of b) */
+    const double cfg[][10] = {
+        {1.2, 0.6, 0.7, 0.0, 1.2, 0.6, 0.7, pi, 0.0, 1e-3},         /* tip to tip */
+        {1.2, 0.6, 0.7, pi, 1.2, 0.6, 0.7, 0.0, 0.0, 1e-3},         /* blunt to blunt */
+        {1.2, 0.6, 0.95, pi, 1.2, 0.6, 0.95, 0.0, 0.0, 1e-6},       /* flat faces, light */
+        {1.5, 0.7, 0.8, 0.0, 0.9, 0.3, 0.5, -pi / 2, 2.7, 1e-2},    /* tip into the flank by the blunt end */
+        {1.0, 0.8, 0.999, 0.0, 1.5, 0.4, 0.3, 1.2, 2.6, -1e-4},     /* graze past the ghost zone, apart */
+        {1.0, 0.8, 0.999, 0.0, 1.5, 0.4, 0.3, 1.2, 2.6, 1e-4},      /* ... touching */
+        {1.0, 0.8, 0.9999, 0.0, 0.3, 0.1, 0.9, 0.4, 3.0, 1e-5},     /* small egg at the flat face */
+    };
+    size_t i;
+    accuracy acc;
+    (void)state;
+    memset(&acc, 0, sizeof acc);
+    for (i = 0; i < sizeof cfg / sizeof cfg[0]; ++i) {
+        test_pair p;
+        egg_shape s1, s2;
+        egg_contact c;
+        double d;
+        p.a1 = cfg[i][0]; p.b1 = cfg[i][1]; p.K1 = cfg[i][2];
+        p.a2 = cfg[i][4]; p.b2 = cfg[i][5]; p.K2 = cfg[i][6];
+        make_shapes(&p, &s1, &s2);
+        p.q1.x = p.q1.y = 0.0;
+        p.q1.theta = cfg[i][3];
+        p.q2.theta = cfg[i][7];
+        d = contact_distance(&s1, &p.q1, &s2, p.q2, cos(cfg[i][8]), sin(cfg[i][8]));
+        p.delta = -cfg[i][9] * fmin(p.b1, p.b2);
+        p.q2.x = (d + p.delta) * cos(cfg[i][8]);
+        p.q2.y = (d + p.delta) * sin(cfg[i][8]);
+        check_against_reference(&p, NULL, &acc);
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, &checked, &c), EGG_OK);
+        assert_int_equal(c.touching, cfg[i][9] > 0);
+    }
+    assert_accuracy(&acc, "named configurations");
+    /* coincident poses: the same set, and two different eggs at one pose */
+    {
+        egg_shape a, b;
+        egg_pose q = {3.0, -1.0, 0.7};
+        egg_contact c;
+        assert_int_equal(egg_shape_init(&a, 1.0, 0.5, 0.6), EGG_OK);
+        assert_int_equal(egg_shape_init(&b, 0.7, 0.6, 0.2), EGG_OK);
+        assert_int_equal(egg_contact_query(&a, &q, &a, &q, &checked, &c), EGG_OK);
+        assert_true(c.touching == 1 && c.overlap == 0.0 && all_finite(&c));
+        assert_int_equal(egg_contact_query(&a, &q, &b, &q, NULL, &c), EGG_OK);
+        assert_true(c.touching == 1 && all_finite(&c));
+        assert_int_equal(egg_contact_query(&b, &q, &a, &q, NULL, &c), EGG_OK);
+        assert_true(c.touching == 1 && all_finite(&c));
+    }
+}
+
 /* Slide egg 2 head on through the first contact: touching flips once, the
    overlap grows monotonically, point and normal move continuously. */
 static void test_slide_through_contact(void **state) {
@@ -195,6 +252,7 @@ static void test_scaling(void **state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_extreme_grid),
+        cmocka_unit_test(test_named_configurations),
         cmocka_unit_test(test_slide_through_contact),
         cmocka_unit_test(test_rotate_through_contact),
         cmocka_unit_test(test_mirror),
