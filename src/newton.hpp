@@ -8,9 +8,6 @@
 #include "pair.hpp"
 
 #include <cmath>
-#ifdef EGG_TRACE
-#include <cstdio>
-#endif
 
 namespace egg {
 
@@ -80,9 +77,6 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
             rotate(&ct, &st, d);
             t = obj(ct, st);
             ++m.evaluations;
-#ifdef EGG_TRACE
-            std::fprintf(stderr, "  d=%-12.4g c=%-10.6f s=%-10.6f g=%-12.6g g1=%-12.4g g2=%-12.4g X=%-9.4f Y=%-9.4f\n", d, ct, st, t.g, t.g1, t.g2, t.X, t.Y);
-#endif
             if (t.g <= e.g || (e.g2 > 0.0 && std::fabs(d) < kQuadratic)) break;
             if (m.evaluations >= max_iter) {
                 m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
