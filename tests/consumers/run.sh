@@ -31,6 +31,7 @@ if [ -f "$prefix/include/eggcontact.mod" ]; then
   # and the legacy-style example
   gfortran -I"$prefix/include" "$src/examples/fortran/pairforce.f" "$src/examples/fortran/settle.f90" \
       -L"$libdir" -leggcontact -o "$tmp/settle"
-  echo "consumer: the Fortran example builds against the installed module"
+  "$tmp/settle" > "$tmp/settle.log"
+  head -n 3 "$tmp/settle.log"
 fi
 echo "consumers: all built and ran"
