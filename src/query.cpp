@@ -515,8 +515,11 @@ Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const S
 int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
                const Settings &set, egg_contact *out) {
     *out = egg_contact{};
+    // the caller's normal may have any length, 1e-300 or 1e300: scaled first,
+    // so that its square neither underflows nor overflows
+    const double nmax = max2(std::fabs(normal[0]), std::fabs(normal[1]));
     double nx, ny;
-    unit(normal[0], normal[1], &nx, &ny);
+    unit(normal[0] / nmax, normal[1] / nmax, &nx, &ny);
     const double height = nx * (q.x - origin[0]) + ny * (q.y - origin[1]);  // of the mass centre
     if (height > s.rcheck) return EGG_OK;  // clear of the wall
     double c, sn;

@@ -74,9 +74,19 @@ static void test_exact_cases(void **state) {
     assert_true(fabs(c.p1[0] - 3.0) < 1e-15 && fabs(c.p1[1] - 3.25) < 1e-15);
     assert_true(fabs(c.p2[1] - 3.5) < 1e-15 && fabs(c.point[1] - 3.375) < 1e-15);
     assert_true(c.normal[0] == 0.0 && c.normal[1] == -1.0);
-    /* a normal that is not of unit length is taken as its direction */
+    /* a normal that is not of unit length is taken as its direction, however
+       small or large (its square would underflow or overflow) */
     assert_int_equal(egg_wall_query(&circle, &q, o, up_long, NULL, &c2), EGG_OK);
     assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15);
+    {
+        const double tiny[2] = {0.0, 1e-300}, huge[2] = {0.0, 1e300}, skew[2] = {1.1e-161, -9.5e-322};
+        assert_int_equal(egg_wall_query(&circle, &q, o, tiny, NULL, &c2), EGG_OK);
+        assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15 && c2.normal[1] == -1.0);
+        assert_int_equal(egg_wall_query(&circle, &q, o, huge, NULL, &c2), EGG_OK);
+        assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15 && c2.normal[1] == -1.0);
+        assert_int_equal(egg_wall_query(&circle, &q, o, skew, NULL, &c2), EGG_OK);
+        assert_true(fabs(hypot(c2.normal[0], c2.normal[1]) - 1.0) < 1e-15);
+    }
     /* the egg standing on its pointed tip: the lowest point is the tip */
     assert_int_equal(egg_shape_init(&egg, 1.3, 0.6, 0.8), EGG_OK);
     q.theta = -TEST_PI / 2;
