@@ -80,11 +80,13 @@ static void test_exact_cases(void **state) {
     assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15);
     {
         const double tiny[2] = {0.0, 1e-300}, huge[2] = {0.0, 1e300}, skew[2] = {1.1e-161, -9.5e-322};
+        const double o_side[2] = {2.5, 0.0}; /* a wall along x = 2.5, normal ~ +x */
         assert_int_equal(egg_wall_query(&circle, &q, o, tiny, NULL, &c2), EGG_OK);
         assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15 && c2.normal[1] == -1.0);
         assert_int_equal(egg_wall_query(&circle, &q, o, huge, NULL, &c2), EGG_OK);
         assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-15 && c2.normal[1] == -1.0);
-        assert_int_equal(egg_wall_query(&circle, &q, o, skew, NULL, &c2), EGG_OK);
+        assert_int_equal(egg_wall_query(&circle, &q, o_side, skew, NULL, &c2), EGG_OK);
+        assert_true(c2.touching && fabs(c2.overlap - 0.25) < 1e-12);
         assert_true(fabs(hypot(c2.normal[0], c2.normal[1]) - 1.0) < 1e-15);
     }
     /* the egg standing on its pointed tip: the lowest point is the tip */
