@@ -21,27 +21,38 @@ struct CurvePoint {
     double x, y, dx, dy, ddx, ddy;
 };
 
-// The egg's boundary point, given e = 1 + cos t separately: callers that know
-// t take e from the half angle, which keeps D = (1 - K) + K e and
-// y' = b N / D^3/2 accurate at the blunt end as K -> 1.
+// y of the egg's boundary for b = `scale`, u = scale sin t / sqrt(D), and its
+// first two derivatives in t (NOTES.md: y' = b N / D^3/2), for K, q = 1 - K,
+// e = 1 + cos t given separately: callers that know t take e from the half
+// angle, which keeps D = q + K e accurate at the blunt end as K -> 1.  The
+// one place these formulas live (the boundary, the Newton evaluation).
+struct HalfWidth {
+    double u, u1, u2;
+};
+
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline CurvePoint egg_curve_point(const egg_shape &sh, double c, double s, double e) {
-    const double K = sh.K, q = 1.0 - K;
+inline HalfWidth egg_half_width(double K, double q, double c, double s, double e, double scale) {
     // On the curve D >= 1 - K; the clamp keeps a (c, s) that rounding moved
     // off the unit circle from reaching sqrt of a negative number.
     const double D = max2(q + K * e, q);
     const double rs = 1.0 / std::sqrt(D);  // D^-1/2
     const double rD = rs * rs;             // D^-1
     const double N = q * c + 0.5 * K * e * e;  // = c + (K/2)(1 + c^2), no cancellation
+    return HalfWidth{scale * s * rs, scale * N * rs * rD, scale * s * (1.5 * K * N - D * D) * rs * rD * rD};
+}
+
+// The egg's boundary point and its derivatives, e = 1 + cos t as above.
+inline CurvePoint egg_curve_point(const egg_shape &sh, double c, double s, double e) {
+    const HalfWidth h = egg_half_width(sh.K, 1.0 - sh.K, c, s, e, sh.b);
     CurvePoint p;
     p.x = sh.a * c;
     p.dx = -sh.a * s;
     p.ddx = -p.x;
-    p.y = sh.b * s * rs;
-    p.dy = sh.b * N * rs * rD;
-    p.ddy = sh.b * s * (1.5 * K * N - D * D) * rs * rD * rD;
+    p.y = h.u;
+    p.dy = h.u1;
+    p.ddy = h.u2;
     return p;
 }
 

@@ -71,7 +71,8 @@ struct CurveMap {
 #define EGG_INLINE inline
 #endif
 
-// The point of A's boundary at (c, s) in B's scaled frame, alone.
+// The point of A's boundary at (c, s) in B's scaled frame, alone (u as in
+// egg_half_width, without the derivatives).
 template <bool EggA>
 inline void point_along(const CurveMap &M, double c, double s, double *X, double *Y) {
     const double u = EggA ? s / std::sqrt(max2(M.qA + M.KA * (1.0 + c), M.qA)) : s;
@@ -83,15 +84,12 @@ inline void point_along(const CurveMap &M, double c, double s, double *X, double
 // clamped potential (NOTES.md): in the ghost zone 1 + K xi <= 0 it is xi^2 - 1.
 template <bool EggA, bool EggB>
 EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s) {
-    double u, u1, u2;  // y / b_A and its derivatives (geometry.hpp, egg_curve_point)
+    double u, u1, u2;  // y / b_A and its derivatives
     if (EggA) {
-        const double e = 1.0 + c;
-        const double D = max2(M.qA + M.KA * e, M.qA);
-        const double rs = 1.0 / std::sqrt(D), rD = rs * rs;
-        const double N = M.qA * c + 0.5 * M.KA * e * e;
-        u = s * rs;
-        u1 = N * rs * rD;
-        u2 = s * (1.5 * M.KA * N - D * D) * rs * rD * rD;
+        const HalfWidth h = egg_half_width(M.KA, M.qA, c, s, 1.0 + c, 1.0);
+        u = h.u;
+        u1 = h.u1;
+        u2 = h.u2;
     } else {
         u = s;
         u1 = c;
