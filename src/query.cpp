@@ -32,14 +32,6 @@ inline void unit(double x, double y, double *c, double *s) {
 // parametrised: the second look when an overlap is certain but hidden.
 constexpr int kDenseSamples = -1;
 
-// The two particular points, in egg 2's local frame.
-struct GpResult {
-    bool touching;
-    bool converged;
-    int evaluations;
-    double p1x, p1y;  // P1 on egg 1's boundary
-    double p2x, p2y;  // P2 on egg 2's boundary
-};
 
 // The GP method for one pair, whatever solves the two 1-D searches.
 // search1(hint, hx, hy, ux, uy, goal, samples) gives P1 (in egg 2's frame)
@@ -206,15 +198,6 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     return m;
 }
 
-// Sampled starts for elongated pairs, whose potentials can have a valley at
-// each place where one egg passes the other, narrower than the two cheap
-// starts can tell apart, and for K > 0.9, whose potential is nearly flat
-// behind the flattened blunt end.  Rounder, milder pairs need none.
-inline int start_samples(const egg_shape &A, const egg_shape &B) {
-    const double r = min2(max2(A.aspect, B.aspect), 64.0);  // (beyond a/b = 64: 512 starts, no more)
-    const int n = r <= 3.0 ? 0 : 8 * static_cast<int>(std::ceil(r));
-    return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
-}
 
 template <bool Egg1, bool Egg2>
 GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set) {
@@ -332,16 +315,6 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     return gp_solve(s1, s2, T12, T21, level, false, search1, search2);
 }
 
-// Same shape at the same pose (an ellipse also turned by pi, a circle turned
-// by anything): both minima are 0 and the particular points are anywhere.
-bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
-    if (s1.a != s2.a || s1.b != s2.b || s1.K != s2.K) return false;
-    const double eps = 1e-15;
-    if (std::fabs(T.ox) > eps * s1.a || std::fabs(T.oy) > eps * s1.a) return false;
-    if (s1.kind == EGG_KIND_CIRCLE) return true;
-    if (std::fabs(T.r10) > eps) return false;
-    return T.r00 > 0.0 || s1.kind == EGG_KIND_ELLIPSE;
-}
 
 void to_global(const egg_shape &s, const egg_pose &q, double c, double sn, double x, double y, double g[2]) {
     x -= s.xc;
@@ -385,6 +358,41 @@ EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, con
     }
 }
 
+// The contact of a touching pair (kContact) from its particular points.
+// Inlined into the hot path; pair_finish is the same for the batch path.
+EGG_INLINE int finish_contact(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
+                              const GpResult &r, int status, int evaluations, const Settings &set,
+                              egg_contact *out) {
+    out->touching = 1;
+    out->status = status;
+    double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y;
+    const double h = norm2(nx, ny);
+    const double h_small = 1e-7 * min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
+    if (h < h_small) small_overlap_normal(s1, s2, f.T12, r, h, h_small, set, &nx, &ny, &evaluations);
+    double ux, uy;
+    unit(nx, ny, &ux, &uy);
+    const double c2 = f.c2, sn2 = f.sn2;
+    out->iterations = evaluations;
+    out->overlap = h;
+    out->normal[0] = c2 * ux - sn2 * uy;
+    out->normal[1] = sn2 * ux + c2 * uy;
+    to_global(s2, q2, c2, sn2, r.p1x, r.p1y, out->p1);
+    to_global(s2, q2, c2, sn2, r.p2x, r.p2y, out->p2);
+    // midpoint in the local frame, then moved: no cancellation far from the origin
+    to_global(s2, q2, c2, sn2, 0.5 * (r.p1x + r.p2x), 0.5 * (r.p1y + r.p2y), out->point);
+    return status;
+}
+
+EGG_INLINE bool frame_of_pair(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                              PairFrame *f) {
+    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
+    if (dx * dx + dy * dy > rs * rs) return false;  // apart (egg_precheck's test): nothing to solve
+    sincos_angle(q1.theta, &f->c1, &f->sn1);
+    sincos_angle(q2.theta, &f->c2, &f->sn2);
+    f->T12 = frame_between(s1, q1, f->c1, f->sn1, s2, q2, f->c2, f->sn2);
+    return true;
+}
+
 // The pair query; internal, so that its clones' dispatcher (an ifunc, which
 // GCC exports whatever the visibility) stays out of the library's symbols.
 EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
@@ -394,25 +402,21 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     out->touching = 0;
     out->status = EGG_OK;
     out->iterations = 0;
-    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
-    if (dx * dx + dy * dy > rs * rs) return EGG_OK;  // apart (egg_precheck's test): nothing to solve
-    double c1, sn1, c2, sn2;
-    sincos_angle(q1.theta, &c1, &sn1);
-    sincos_angle(q2.theta, &c2, &sn2);
-    const Frame T12 = frame_between(s1, q1, c1, sn1, s2, q2, c2, sn2);
+    PairFrame f;
+    if (!frame_of_pair(s1, q1, s2, q2, &f)) return EGG_OK;
+    const Frame &T12 = f.T12;
 
     // (for kTouching the containment test covers the same set)
     if (level == Level::kContact && same_set(s1, s2, T12)) {
         out->touching = 1;
-        if (level == Level::kContact) {  // P1 = P2 = egg 1's pointed tip; normal along its axis
-            double px, py;
-            T12.apply(s1.a, 0.0, &px, &py);
-            to_global(s2, q2, c2, sn2, px, py, out->p1);
-            out->p2[0] = out->point[0] = out->p1[0];
-            out->p2[1] = out->point[1] = out->p1[1];
-            out->normal[0] = c1;
-            out->normal[1] = sn1;
-        }
+        // P1 = P2 = egg 1's pointed tip; normal along its axis
+        double px, py;
+        T12.apply(s1.a, 0.0, &px, &py);
+        to_global(s2, q2, f.c2, f.sn2, px, py, out->p1);
+        out->p2[0] = out->point[0] = out->p1[0];
+        out->p2[1] = out->point[1] = out->p1[1];
+        out->normal[0] = f.c1;
+        out->normal[1] = f.sn1;
         return EGG_OK;
     }
 
@@ -434,24 +438,19 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
         out->iterations = evaluations;
         return status;
     }
-    double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y;
-    const double h = norm2(nx, ny);
-    const double h_small = 1e-7 * min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
-    if (h < h_small) small_overlap_normal(s1, s2, T12, r, h, h_small, set, &nx, &ny, &evaluations);
-    double ux, uy;
-    unit(nx, ny, &ux, &uy);
-    out->iterations = evaluations;
-    out->overlap = h;
-    out->normal[0] = c2 * ux - sn2 * uy;
-    out->normal[1] = sn2 * ux + c2 * uy;
-    to_global(s2, q2, c2, sn2, r.p1x, r.p1y, out->p1);
-    to_global(s2, q2, c2, sn2, r.p2x, r.p2y, out->p2);
-    // midpoint in the local frame, then moved: no cancellation far from the origin
-    to_global(s2, q2, c2, sn2, 0.5 * (r.p1x + r.p2x), 0.5 * (r.p1y + r.p2y), out->point);
-    return status;
+    return finish_contact(s1, s2, q2, f, r, status, evaluations, set, out);
 }
 
 }  // namespace
+
+bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f) {
+    return frame_of_pair(s1, q1, s2, q2, f);
+}
+
+int pair_finish(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
+                const GpResult &r, int status, int evaluations, const Settings &set, egg_contact *out) {
+    return finish_contact(s1, s2, q2, f, r, status, evaluations, set, out);
+}
 
 int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                const Settings &set, Level level, egg_contact *out) {

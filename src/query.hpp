@@ -3,6 +3,9 @@
 #pragma once
 
 #include "eggcontact.h"
+#include "pair.hpp"
+
+#include <cmath>
 
 // The pair query is compiled twice on x86-64 with GCC:
 // for the baseline and for x86-64-v3 (AVX2), whose three-operand
@@ -46,5 +49,53 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 // origin and normal finite, normal non-zero (normalised here).
 int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
                const Settings &set, egg_contact *out);
+
+
+// ---- shared with the batch path (batch.cpp) ----
+
+// The two particular points, in egg 2's local frame.
+struct GpResult {
+    bool touching;
+    bool converged;
+    int evaluations;
+    double p1x, p1y;  // P1 on egg 1's boundary
+    double p2x, p2y;  // P2 on egg 2's boundary
+};
+
+// Sampled starts for elongated pairs, whose potentials can have a valley at
+// each place where one egg passes the other, narrower than the two cheap
+// starts can tell apart, and for K > 0.9, whose potential is nearly flat
+// behind the flattened blunt end.  Rounder, milder pairs need none.
+inline int start_samples(const egg_shape &A, const egg_shape &B) {
+    const double r = min2(max2(A.aspect, B.aspect), 64.0);  // (beyond a/b = 64: 512 starts, no more)
+    const int n = r <= 3.0 ? 0 : 8 * static_cast<int>(std::ceil(r));
+    return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
+}
+
+// Same shape at the same pose (an ellipse also turned by pi, a circle turned
+// by anything): both minima are 0 and the particular points are anywhere.
+inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
+    if (s1.a != s2.a || s1.b != s2.b || s1.K != s2.K) return false;
+    const double eps = 1e-15;
+    if (std::fabs(T.ox) > eps * s1.a || std::fabs(T.oy) > eps * s1.a) return false;
+    if (s1.kind == EGG_KIND_CIRCLE) return true;
+    if (std::fabs(T.r10) > eps) return false;
+    return T.r00 > 0.0 || s1.kind == EGG_KIND_ELLIPSE;
+}
+
+// What a pair query computes from the poses before solving.
+struct PairFrame {
+    double c1, sn1, c2, sn2;  // cos and sin of the two pose angles
+    Frame T12;                // egg 1's local frame into egg 2's
+};
+
+// The bounding-circle test of egg_precheck (false: apart, nothing to solve),
+// then the frame.
+bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f);
+
+// A touching pair's contact from its particular points (level kContact):
+// overlap, normal (made continuous below a tiny overlap), global points.
+int pair_finish(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
+                const GpResult &r, int status, int evaluations, const Settings &set, egg_contact *out);
 
 }  // namespace egg
