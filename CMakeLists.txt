@@ -22,6 +22,16 @@ find_package(GSL REQUIRED)
 
 # The Fortran module (fortran/eggcontact.f90) goes into the same library
 # when a Fortran compiler is there.
+# OpenMP shares egg_batch_contacts' chunks among threads (without it the
+# batch runs on the calling thread).
+option(EGG_WITH_OPENMP "Threads in egg_batch_contacts (OpenMP)" ON)
+if(EGG_WITH_OPENMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if(NOT OpenMP_CXX_FOUND)
+    set(EGG_WITH_OPENMP OFF)
+  endif()
+endif()
+
 check_language(Fortran)
 set(EGG_HAVE_FORTRAN OFF)
 if(CMAKE_Fortran_COMPILER)
@@ -31,7 +41,7 @@ endif()
 option(EGG_WITH_FORTRAN "Build the Fortran module eggcontact into the library" ${EGG_HAVE_FORTRAN})
 set(EGG_MODULE_DIR ${CMAKE_BINARY_DIR}/fortran)
 
-set(EGG_SOURCES src/api.cpp src/geometry.cpp src/gsl_solver.cpp src/query.cpp)
+set(EGG_SOURCES src/api.cpp src/batch.cpp src/broad_phase.cpp src/geometry.cpp src/gsl_solver.cpp src/query.cpp)
 if(EGG_WITH_FORTRAN)
   list(APPEND EGG_SOURCES fortran/eggcontact.f90)
 endif()
@@ -54,6 +64,9 @@ target_compile_options(eggcontact_objects PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${EG
   # debug information changes no code; abidw/abidiff read the types from it
   -g)
 target_link_libraries(eggcontact_objects PRIVATE GSL::gsl)
+if(EGG_WITH_OPENMP)
+  target_link_libraries(eggcontact_objects PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 add_library(eggcontact SHARED $<TARGET_OBJECTS:eggcontact_objects>)
 set_target_properties(eggcontact PROPERTIES
@@ -62,6 +75,9 @@ target_include_directories(eggcontact PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(eggcontact PRIVATE GSL::gsl m)
+if(EGG_WITH_OPENMP)
+  target_link_libraries(eggcontact PRIVATE OpenMP::OpenMP_CXX)
+endif()
 # only the egg_ functions (and the Fortran module's procedures) are exported:
 # hidden visibility in the sources, and nothing from static archives
 target_link_options(eggcontact PRIVATE -Wl,--exclude-libs,ALL)
@@ -78,6 +94,11 @@ target_include_directories(eggcontact_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(eggcontact_static PUBLIC GSL::gsl m)
+if(EGG_WITH_OPENMP)
+  # the OpenMP runtime by its path, not the imported target: a consumer in C
+  # (no CXX language) cannot look OpenMP's C++ flags up
+  target_link_libraries(eggcontact_static PUBLIC ${OpenMP_CXX_LIBRARIES})
+endif()
 
 add_library(eggcontact::eggcontact ALIAS eggcontact)
 add_library(eggcontact::eggcontact_static ALIAS eggcontact_static)
@@ -120,6 +141,13 @@ string(REPLACE "@PREFIX@" "${EGG_PC_PREFIX}" _pc "${_pc}")
 string(REPLACE "@LIBDIR@" "${EGG_PC_LIBDIR}" _pc "${_pc}")
 string(REPLACE "@INCLUDEDIR@" "${EGG_PC_INCLUDEDIR}" _pc "${_pc}")
 string(REPLACE "@VERSION@" "${PROJECT_VERSION}" _pc "${_pc}")
+set(_omp_libs "")
+if(EGG_WITH_OPENMP)
+  foreach(_lib ${OpenMP_CXX_LIB_NAMES})
+    string(APPEND _omp_libs " -l${_lib}")
+  endforeach()
+endif()
+string(REPLACE "@OPENMP_LIBS@" "${_omp_libs}" _pc "${_pc}")
 file(WRITE ${CMAKE_BINARY_DIR}/eggcontact.pc "${_pc}")
 install(FILES ${CMAKE_BINARY_DIR}/eggcontact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 if(EGG_WITH_FORTRAN)

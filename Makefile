@@ -43,6 +43,11 @@ GSL_LIBS := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -
 EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-exceptions -fno-rtti -ffp-contract=off \
                 -fno-math-errno -Wall -Wextra -Iinclude $(GSL_CFLAGS)
 
+# OpenMP: threads in egg_batch_contacts (make OPENMP= builds without)
+OPENMP ?= -fopenmp
+OPENMP_LIBS := $(if $(OPENMP),-lgomp)
+EGG_CXXFLAGS += $(OPENMP)
+
 SOURCES := $(wildcard src/*.cpp)
 OBJECTS := $(patsubst src/%.cpp,$(BUILD)/obj/%.o,$(SOURCES))
 MODDIR := $(BUILD)/mod
@@ -78,7 +83,7 @@ $(STATIC): $(OBJECTS)
 
 $(SHARED): $(OBJECTS)
 	@mkdir -p $(@D)
-	$(CXX) -shared -Wl,-soname,$(SONAME) -Wl,--exclude-libs,ALL -o $@ $^ $(GSL_LIBS) $(FORTRAN_LIBS) -lm
+	$(CXX) -shared -Wl,-soname,$(SONAME) -Wl,--exclude-libs,ALL -o $@ $^ $(GSL_LIBS) $(FORTRAN_LIBS) $(OPENMP_LIBS) -lm
 	ln -sf libeggcontact.so.$(VERSION) $(BUILD)/lib/$(SONAME)
 	ln -sf $(SONAME) $(BUILD)/lib/libeggcontact.so
 
@@ -87,13 +92,13 @@ examples: $(BUILD)/examples/contact_demo $(FORTRAN_EXAMPLES)
 
 $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(CFLAGS) -Iinclude $< -o $@ $(STATIC) $(GSL_LIBS) -lstdc++ -lm
+	$(CC) $(CFLAGS) -Iinclude $< -o $@ $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lstdc++ -lm
 
 # the module file comes with the library's objects (parallel builds wait for it)
 $(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce.f $(STATIC)
 	@mkdir -p $(@D)
 	$(FC) $(FFLAGS) -I$(MODDIR) -J $(BUILD)/examples examples/fortran/pairforce.f examples/fortran/settle.f90 \
-	    -o $@ $(STATIC) $(GSL_LIBS) -lstdc++ -lm
+	    -o $@ $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lstdc++ -lm
 
 deps:
 	@sh scripts/install-deps
@@ -155,7 +160,7 @@ install: lib
 	ln -sf libeggcontact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libeggcontact.so
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
-	    -e 's|@VERSION@|$(VERSION)|' eggcontact.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/eggcontact.pc
+	    -e 's|@VERSION@|$(VERSION)|' -e 's|@OPENMP_LIBS@|$(if $(OPENMP_LIBS), $(OPENMP_LIBS))|' eggcontact.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/eggcontact.pc
 
 clean:
 	rm -rf $(BUILD)

@@ -37,11 +37,16 @@ extern "C" {
 #define EGG_ENOCONV   2 /* solver stopped at max_iter; out holds its best estimate */
 #define EGG_EMISMATCH 3 /* EGG_SOLVER_CHECKED: the two solvers disagree beyond check_tol */
 #define EGG_ERANGE    4 /* an output buffer is too small; the count needed is reported */
+#define EGG_ENOMEM    5 /* egg_broad_phase could not allocate its grid */
 
 /* Solvers (egg_options.solver). */
 #define EGG_SOLVER_NEWTON  0 /* the default: the paper's modified Newton method */
 #define EGG_SOLVER_GSL     1 /* GSL root-finding on d(potential)/dt: the cross-check */
 #define EGG_SOLVER_CHECKED 2 /* both; EGG_EMISMATCH where they differ */
+
+/* Query levels of egg_batch_contacts. */
+#define EGG_LEVEL_TOUCHING 1 /* yes/no only, as egg_touching */
+#define EGG_LEVEL_CONTACT  2 /* the full contact, as egg_contact_query */
 
 /* Shape kinds (egg_shape.kind), chosen by egg_shape_init: each takes a
    cheaper contact path than the general egg. */
@@ -144,6 +149,56 @@ EGG_API int egg_contact_query(const egg_shape *s1, const egg_pose *q1,
 EGG_API int egg_wall_query(const egg_shape *s, const egg_pose *q,
                            const double origin[2], const double normal[2],
                            const egg_options *opt, egg_contact *out);
+
+/* ---- Scenes: many particles at once ----
+   A scene is n particles; particle i has the shape shapes[shape_of[i]]
+   (many particles share a few shape records) and the pose poses[i].
+   Indices are 0-based (also from Fortran). */
+
+/* A pair of particles, by index. */
+typedef struct egg_pair {
+    int i, j;
+} egg_pair;
+
+/* What a batch call did. */
+typedef struct egg_batch_stats {
+    int pairs;           /* candidate pairs examined */
+    int rejected;        /* of those, apart by the bounding circles (egg_precheck) */
+    int touching;        /* touching pairs (= *count) */
+    double iterations;   /* solver iterations, summed over all pairs */
+    double reserved[4];  /* room to grow; zero */
+} egg_batch_stats;
+
+/* Broad phase: every pair i < j whose bounding circles overlap (exactly the
+   pairs for which egg_precheck answers 1), sorted by i, then j, in O(n)
+   expected time for a packed assembly (a hashed uniform grid; it allocates
+   O(n) memory for the call).  Writes at most `capacity` pairs; *count is the
+   number of pairs.  EGG_ERANGE when they did not all fit (then call again
+   with capacity >= *count: only the count is meaningful), EGG_ENOMEM if the
+   grid could not be allocated.  pairs may be NULL when capacity is 0. */
+EGG_API int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
+                            const egg_pose *poses, egg_pair *pairs, int capacity, int *count);
+
+/* Contacts of the candidate pairs pairs[0 .. npairs) (from egg_broad_phase
+   or the caller's own neighbour list, any order).  For each touching pair,
+   in the order of the list: contacts[k] is exactly what egg_contact_query
+   (level EGG_LEVEL_CONTACT) or egg_touching (EGG_LEVEL_TOUCHING: touching,
+   status and iterations set, the rest zero) gives for the pair
+   (shapes[shape_of[i]], poses[i]) and (shapes[shape_of[j]], poses[j]), and
+   which[k] is its index in `pairs`.  *count is the number of touching
+   pairs; the first min(*count, capacity) are written, so that a buffer too
+   small loses nothing but its tail: EGG_ERANGE, and a call with capacity >=
+   *count gives them all.  contacts, which and stats may each be NULL.
+   threads: 1 for the calling thread only, 0 for the OpenMP default, k for
+   k threads; the result is the same for any number.  opt may be NULL.
+   Returns EGG_EINVAL (nothing written, *count = 0) for bad input (an index
+   out of range, i == j, ...), else EGG_ERANGE, else the first status other
+   than EGG_OK of a pair (EGG_ENOCONV, EGG_EMISMATCH), else EGG_OK. */
+EGG_API int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
+                               const egg_pose *poses, const egg_pair *pairs, int npairs,
+                               int level, const egg_options *opt, int threads,
+                               int *which, egg_contact *contacts, int capacity, int *count,
+                               egg_batch_stats *stats);
 
 /* Static text for a status code (never NULL). */
 EGG_API const char *egg_strerror(int status);

@@ -2,6 +2,7 @@
 // with -fno-exceptions: nothing can throw, so nothing crosses this edge.
 #include "eggcontact.h"
 
+#include "batch.hpp"
 #include "geometry.hpp"
 #include "query.hpp"
 
@@ -43,6 +44,18 @@ int fail(egg_contact *out, int status) {
         out->status = status;
     }
     return status;
+}
+
+// A scene: shapes made by egg_shape_init, indices in range, finite poses.
+bool read_scene(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
+                egg::Scene *sc) {
+    if (n < 0 || (n > 0 && (!shapes || nshapes < 1 || !shape_of || !poses))) return false;
+    for (int k = 0; k < nshapes && n > 0; ++k)
+        if (!egg::shape_valid(&shapes[k])) return false;
+    for (int i = 0; i < n; ++i)
+        if (shape_of[i] < 0 || shape_of[i] >= nshapes || !finite_pose(&poses[i])) return false;
+    *sc = egg::Scene{shapes, shape_of, poses, n};
+    return true;
 }
 
 }  // namespace
@@ -110,16 +123,48 @@ int egg_wall_query(const egg_shape *s, const egg_pose *q, const double origin[2]
     return egg::wall_query(*s, *q, origin, normal, set, out);
 }
 
+int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
+                    egg_pair *pairs, int capacity, int *count) {
+    if (count) *count = 0;
+    egg::Scene sc;
+    if (!count || capacity < 0 || (capacity > 0 && !pairs) || !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
+        return EGG_EINVAL;
+    return egg::broad_phase(sc, pairs, capacity, count);
+}
+
+int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
+                       const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
+                       int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats) {
+    if (count) *count = 0;
+    if (stats) *stats = egg_batch_stats{};
+    egg::Scene sc;
+    egg::Settings set;
+    if (!count || capacity < 0 || npairs < 0 || (npairs > 0 && !pairs) || threads < 0 ||
+        (level != EGG_LEVEL_TOUCHING && level != EGG_LEVEL_CONTACT) || !read_options(opt, &set) ||
+        !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
+        return EGG_EINVAL;
+    for (int k = 0; k < npairs; ++k) {
+        const egg_pair &p = pairs[k];
+        if (p.i < 0 || p.i >= n || p.j < 0 || p.j >= n || p.i == p.j) return EGG_EINVAL;
+    }
+    const egg::BatchOut out{which, contacts, capacity, count, stats};
+    return egg::batch_contacts(sc, pairs, npairs, set,
+                               level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching : egg::Level::kContact, threads,
+                               out);
+}
+
 const char *egg_strerror(int status) {
     switch (status) {
     case EGG_OK: return "success";
     case EGG_EINVAL:
         return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], K not in [0, 1), "
                "a shape not made by egg_shape_init, or bad options (solver unknown, max_iter not in "
-               "[1, 100000], tol not > 0, check_tol < 0)";
+               "[1, 100000], tol not > 0, check_tol < 0), or a bad scene (index out of range, a pair i == j, "
+               "negative count or capacity, unknown level)";
     case EGG_ENOCONV: return "solver did not converge within max_iter; the result is its best estimate";
     case EGG_EMISMATCH: return "EGG_SOLVER_CHECKED: the Newton and GSL solvers disagree beyond check_tol";
     case EGG_ERANGE: return "output buffer too small; the count needed is reported";
+    case EGG_ENOMEM: return "out of memory: the broad phase could not allocate its grid";
     default: return "unknown status code";
     }
 }

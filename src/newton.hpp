@@ -34,6 +34,36 @@ inline void rotate(double *c, double *s, double d) {
     *s = *s * cd + c0 * sd;
 }
 
+// The decisions of the Newton loop, shared with the lock-step loop
+// (lockstep.hpp), which must take exactly the same steps.
+constexpr double kMaxStep = 1.0;     // rad; keeps a far start from jumping basins blindly
+constexpr double kQuadratic = 1e-4;  // below this step the quadratic model is trusted
+
+// The Newton step from e, or a fixed step downhill where the curvature is
+// not positive, within the trust radius.
+inline double newton_step(const PotentialAlong &e, double radius) {
+    const double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -radius : radius);
+    return std::fabs(d) > radius ? std::copysign(radius, d) : d;
+}
+
+// The trial t, a step d from e, is taken.
+inline bool step_taken(const PotentialAlong &t, const PotentialAlong &e, double d) {
+    return t.g <= e.g || (e.g2 > 0.0 && std::fabs(d) < kQuadratic);
+}
+
+// kSign on a near miss: the quadratic model's minimum, g - |g1 d|/2, is
+// above 0 by the decrease it predicts (a cubic term as large as the
+// quadratic one would still leave it positive).
+inline bool miss_certain(const PotentialAlong &e, double d) {
+    return e.g2 > 0.0 && std::fabs(d) < 0.25 && e.g > std::fabs(e.g1 * d);
+}
+
+// A start from which Newton takes a short step towards a minimum.
+inline bool near_minimum(const PotentialAlong &e) { return e.g2 > 0.0 && std::fabs(e.g1) < 0.5 * e.g2; }
+
+// The value after the last (tiny) step, by Taylor (error ~ g3 d^3).
+inline double value_after(const PotentialAlong &e, double d) { return e.g + d * (e.g1 + 0.5 * d * e.g2); }
+
 // obj(c, s) returns a PotentialAlong (value, two derivatives, point),
 // obj.point(c, s, &X, &Y) the point alone, and obj.suspicious(point) tells where the search should stop and be looked at
 // again by the caller (a ghost-line valley, see query.cpp).  e is the
@@ -42,29 +72,23 @@ inline void rotate(double *c, double *s, double d) {
 template <class Obj>
 Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, double tol, int max_iter,
                         Goal goal) {
-    const double kMaxStep = 1.0;    // rad; keeps a far start from jumping basins blindly
-    const double kQuadratic = 1e-4; // below this step the quadratic model is trusted
-    double radius = kMaxStep;       // trust radius: grows after success, shrinks on failure
+    double radius = kMaxStep;  // trust radius: grows after success, shrinks on failure
     Minimum m{c, s, e.g, e.X, e.Y, 0, false};
     for (;;) {
         if (goal == Goal::kSign && e.g < 0.0) {  // a boundary point inside: certain
             m.converged = true;
             break;
         }
-        double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -radius : radius);
-        if (std::fabs(d) > radius) d = std::copysign(radius, d);
+        double d = newton_step(e, radius);
         if (std::fabs(d) < tol) {
-            // converged: take the last (tiny) step; the point where it lands
-            // exactly, the value by Taylor (error ~ g3 d^3), no derivatives
+            // converged: take the last step; the point where it lands
+            // exactly, the value by Taylor, no derivatives
             rotate(&c, &s, d);
-            m = Minimum{c, s, e.g + d * (e.g1 + 0.5 * d * e.g2), 0.0, 0.0, m.evaluations, true};
+            m = Minimum{c, s, value_after(e, d), 0.0, 0.0, m.evaluations, true};
             obj.point(c, s, &m.X, &m.Y);
             return m;
         }
-        // kSign on a near miss: the quadratic model's minimum, g - |g1 d|/2,
-        // is above 0 by the decrease it predicts (a cubic term as large as the
-        // quadratic one would still leave it positive)
-        if (goal == Goal::kSign && e.g2 > 0.0 && std::fabs(d) < 0.25 && e.g > std::fabs(e.g1 * d)) {
+        if (goal == Goal::kSign && miss_certain(e, d)) {
             m.converged = true;
             break;
         }
@@ -77,7 +101,7 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
             rotate(&ct, &st, d);
             t = obj(ct, st);
             ++m.evaluations;
-            if (t.g <= e.g || (e.g2 > 0.0 && std::fabs(d) < kQuadratic)) break;
+            if (step_taken(t, e, d)) break;
             if (m.evaluations >= max_iter) {
                 m.c = c; m.s = s; m.g = e.g; m.X = e.X; m.Y = e.Y;
                 return m;

@@ -22,6 +22,20 @@ struct Frame {
     }
 };
 
+// Unit vector along (x, y); (1, 0) for the zero vector.  Inputs are bounded
+// (sizes in [1e-50, 1e50], pairs within their bounding circles): no overflow.
+inline void unit(double x, double y, double *c, double *s) {
+    const double r2 = x * x + y * y;
+    if (!(r2 > 0.0)) {
+        *c = 1.0;
+        *s = 0.0;
+        return;
+    }
+    const double r = 1.0 / std::sqrt(r2);
+    *c = x * r;
+    *s = y * r;
+}
+
 // Frame of shape sa at pose qa into the local frame of shape sb at pose qb.
 // Only differences of poses enter, so far-from-origin pairs lose nothing.
 // cb, sn_b: cos and sin of qb.theta (the caller needs them for output too).
@@ -51,6 +65,7 @@ struct CurveMap {
     double P, Q, R, S, oxi, oeta;  // xi = P c + Q u + oxi, eta = R c + S u + oeta, u = y / b_A
     double KA, qA, KB;             // K of A, 1 - K of A, K of B
 
+    CurveMap() = default;
     CurveMap(const egg_shape &A, const egg_shape &B, const Frame &T) {
         const double ia = 1.0 / B.a, ib = 1.0 / B.b;
         P = T.r00 * A.a * ia;
@@ -124,6 +139,13 @@ EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s)
     }
     return r;
 }
+
+// A point of B's scaled frame on B's ghost line (1 + K xi -> 0, behind the
+// blunt end) may be in the valley that the clamping leaves there, at
+// 1/K^2 - 1, rather than near the egg's own minimum: a search stopping there
+// deserves a second look.  (The region 1 + K xi < (1 - K)/2 lies beyond
+// x = -a: no interior point.)  Never for an ellipse (KB = 0).
+inline bool on_ghost_line(double KB, double xi) { return 1.0 + KB * xi < 0.5 * (1.0 - KB); }
 
 // Gradient of B's clamped potential at a point of B's frame.
 inline void potential_gradient(const egg_shape &B, double X, double Y, double *gx, double *gy) {

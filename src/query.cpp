@@ -13,19 +13,6 @@
 namespace egg {
 namespace {
 
-// Unit vector along (x, y); (1, 0) for the zero vector.  Inputs are bounded
-// (sizes in [1e-50, 1e50], pairs within their bounding circles): no overflow.
-inline void unit(double x, double y, double *c, double *s) {
-    const double r2 = x * x + y * y;
-    if (!(r2 > 0.0)) {
-        *c = 1.0;
-        *s = 0.0;
-        return;
-    }
-    const double r = 1.0 / std::sqrt(r2);
-    *c = x * r;
-    *s = y * r;
-}
 
 // `samples` asking for starts spaced by arc length (in the other egg's
 // scaled frame: a twentieth of its size), however the boundary is
@@ -102,12 +89,8 @@ struct AlongBoundary {
     CurveMap M;
     EGG_INLINE PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(M, c, s); }
     void point(double c, double s, double *X, double *Y) const { point_along<EggA>(M, c, s, X, Y); }
-    // A point on B's ghost line (1 + K xi -> 0, behind the blunt end) may be
-    // in the valley that the clamping leaves there, at 1/K^2 - 1, rather than
-    // near the egg's own minimum: worth a second look.  (The region
-    // 1 + K xi < (1 - K)/2 lies beyond x = -a: no interior point.)
     template <class P>
-    bool suspicious(const P &m) const { return EggB && 1.0 + M.KB * m.X < 0.5 * (1.0 - M.KB); }
+    bool suspicious(const P &m) const { return EggB && on_ghost_line(M.KB, m.X); }
     // half-width in t of A's blunt face and its rounded edges, where sampling
     // needs to be denser than uniform (K > 0.9), else 0
     double blunt_face_width() const { return EggA && M.KA > 0.9 ? 4.0 * std::sqrt(2.0 * M.qA) : 0.0; }
@@ -177,8 +160,7 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     // overlap (a light overlap has one), and one from which Newton takes a
     // short step towards a minimum is near one: the other starts are for the
     // rest, and for pairs with several valleys.
-    const bool near_min = first.e.g2 > 0.0 && std::fabs(first.e.g1) < 0.5 * first.e.g2;
-    if (!(first.e.g < 0.0 || near_min) || samples != 0) {
+    if (!(first.e.g < 0.0 || near_minimum(first.e)) || samples != 0) {
         unit(x2, y2, &c, &s);
         if (c != first.c || s != first.s) add(c, s);
         if (samples == kDenseSamples) add_dense();

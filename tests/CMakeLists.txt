@@ -32,6 +32,7 @@ egg_cmocka_test(test_contact)
 egg_cmocka_test(test_wall)
 egg_cmocka_test(test_solvers GSL::gsl Threads::Threads)
 egg_cmocka_test(test_properties)
+egg_cmocka_test(test_batch)
 
 # The public header is plain C89 and also C++.
 add_library(test_header_c89 OBJECT header_c89.c)
@@ -52,8 +53,9 @@ add_test(NAME header_cxx
 
 # The two clones of the hot path (AVX2 and baseline, src/query.hpp) give the
 # same bits: the same contacts from a library built without the clones.
-add_library(eggcontact_baseline STATIC ${PROJECT_SOURCE_DIR}/src/api.cpp ${PROJECT_SOURCE_DIR}/src/geometry.cpp
-            ${PROJECT_SOURCE_DIR}/src/gsl_solver.cpp ${PROJECT_SOURCE_DIR}/src/query.cpp)
+list(FILTER EGG_SOURCES INCLUDE REGEX "\\.cpp$")
+list(TRANSFORM EGG_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+add_library(eggcontact_baseline STATIC ${EGG_SOURCES})
 set_target_properties(eggcontact_baseline PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 target_include_directories(eggcontact_baseline PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_definitions(eggcontact_baseline PRIVATE EGG_NO_CLONES)

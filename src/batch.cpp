@@ -1,0 +1,223 @@
+// The contacts of many candidate pairs.  Pairs are taken in chunks; in a
+// chunk, the pairs on the common path of the one-at-a-time query (Newton,
+// no sampled starts: every pair of shapes with a/b <= 3 and K <= 0.9 but two
+// circles) have their particular-point searches run in lock-step
+// (lockstep.hpp), kLanes at a time; every other pair, and every lane that
+// leaves the common path, goes through the one-at-a-time query.  Either way
+// a pair's contact is the one egg_contact_query (or egg_touching) gives, to
+// the bit.  Chunks are shared among threads (OpenMP) and their contacts
+// written in pair order, so that the output is the same for any number of
+// threads.  No allocation: a chunk lives on its thread's stack.
+#include "batch.hpp"
+
+#include "lockstep.hpp"
+
+#include <climits>
+#include <cmath>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace egg {
+namespace {
+
+constexpr int kChunk = 64;  // pairs per chunk: the unit of work of a thread
+
+// A pair on its way through the lock-step searches.
+struct PairWork {
+    const egg_shape *s1, *s2;
+    const egg_pose *q2;
+    PairFrame f;
+    double c1x, c1y;       // egg 1's mass centre, in egg 2's frame
+    double u1x, u1y;       // from egg 1's mass centre towards egg 2's, in egg 1's frame
+    double u2x, u2y;       // and the reverse, in egg 2's frame
+    bool c2_in_1;          // egg 2's mass centre inside egg 1
+    double m1g, m1x, m1y;  // search 1: egg 2's potential at P1, and P1 in egg 2's frame
+    int evaluations;
+};
+
+struct Chunk {
+    egg_contact out[kChunk];
+    bool rejected[kChunk];  // apart by the bounding circles
+    PairWork work[kChunk];
+    int list[kChunk];       // slots waiting for a lock-step search
+};
+
+// Runs the searches of `slots` kLanes at a time: fill(L, lane, slot) sets a
+// lane up, take(L, lane, slot) reads its result.  Padding lanes repeat the
+// group's first slot (valid numbers) and are not read.
+template <class Fill, class Take>
+EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal goal, Fill fill, Take take) {
+    LaneSearch L;
+    for (int i = 0; i < n; i += kLanes) {
+        const int m = n - i < kLanes ? n - i : kLanes;
+        for (int l = 0; l < kLanes; ++l) fill(L, l, slots[i + (l < m ? l : 0)]);
+        lanes_run(L, m, set.tol, set.max_iter, goal);
+        for (int l = 0; l < m; ++l) take(L, l, slots[i + l]);
+    }
+}
+
+// The contact of pairs[k], slot k - begin of the chunk.
+EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
+                                Level level, Chunk &ch) {
+    auto one_at_a_time = [&](int slot) {
+        const egg_pair &p = pairs[begin + slot];
+        ch.out[slot] = egg_contact{};
+        pair_query(sc.shapes[sc.shape_of[p.i]], sc.poses[p.i], sc.shapes[sc.shape_of[p.j]], sc.poses[p.j], set,
+                   level, &ch.out[slot]);
+    };
+    int n1 = 0;
+    for (int k = begin; k < end; ++k) {
+        const int slot = k - begin;
+        const egg_shape &s1 = sc.shapes[sc.shape_of[pairs[k].i]], &s2 = sc.shapes[sc.shape_of[pairs[k].j]];
+        const egg_pose &q1 = sc.poses[pairs[k].i], &q2 = sc.poses[pairs[k].j];
+        egg_contact &out = ch.out[slot];
+        out = egg_contact{};
+        PairWork &w = ch.work[slot];
+        ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &w.f);
+        if (ch.rejected[slot]) continue;
+        const bool common = set.solver == EGG_SOLVER_NEWTON && start_samples(s1, s2) == 0 &&
+                            !(s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) &&
+                            !(level == Level::kContact && same_set(s1, s2, w.f.T12));
+        if (!common) {
+            one_at_a_time(slot);
+            continue;
+        }
+        // gp_solve's set-up (query.cpp)
+        const Frame T21 = w.f.T12.inverse();
+        double c2x, c2y;
+        T21.apply(s2.xc, 0.0, &c2x, &c2y);
+        w.f.T12.apply(s1.xc, 0.0, &w.c1x, &w.c1y);
+        w.c2_in_1 = inside(s1, c2x, c2y);
+        if (level == Level::kTouching && w.c2_in_1) {
+            out.touching = 1;  // a mass centre inside the other egg: certain, no search
+            continue;
+        }
+        w.s1 = &s1;
+        w.s2 = &s2;
+        w.q2 = &q2;
+        w.u1x = c2x - s1.xc;
+        w.u1y = c2y;
+        w.u2x = w.c1x - s2.xc;
+        w.u2y = w.c1y;
+        ch.list[n1++] = slot;
+    }
+    const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
+
+    // P1: egg 2's potential along egg 1's boundary, from the facing point
+    // and the point towards egg 2
+    run_lockstep(
+        ch.list, n1, set, goal,
+        [&](LaneSearch &L, int l, int slot) {
+            const PairWork &w = ch.work[slot];
+            const egg_shape &A = *w.s1;
+            L.set_map(l, CurveMap(A, *w.s2, w.f.T12));
+            L.x1[l] = A.a * w.u1x;
+            L.y1[l] = A.b * w.u1y;
+            L.x2[l] = A.b * w.u1x;
+            L.y2[l] = A.a * w.u1y;
+        },
+        [&](const LaneSearch &L, int l, int slot) {
+            PairWork &w = ch.work[slot];
+            if (L.fallback(l)) {
+                one_at_a_time(slot);
+                w.evaluations = -1;  // done
+                return;
+            }
+            w.m1g = L.g[l];
+            w.m1x = L.X[l] * w.s2->a;
+            w.m1y = L.Y[l] * w.s2->b;
+            w.evaluations = static_cast<int>(L.evals[l]);
+        });
+    int n2 = 0;
+    for (int i = 0; i < n1; ++i) {
+        const int slot = ch.list[i];
+        const PairWork &w = ch.work[slot];
+        if (w.evaluations < 0) continue;
+        egg_contact &out = ch.out[slot];
+        out.touching = w.m1g < 0.0 || w.c2_in_1;
+        out.iterations = w.evaluations;
+        if (out.touching && level == Level::kContact) ch.list[n2++] = slot;
+    }
+
+    // P2: egg 1's potential along egg 2's boundary, from P1's projection
+    // onto it and the point towards egg 1
+    run_lockstep(
+        ch.list, n2, set, goal,
+        [&](LaneSearch &L, int l, int slot) {
+            const PairWork &w = ch.work[slot];
+            const egg_shape &A = *w.s2;
+            L.set_map(l, CurveMap(A, *w.s1, w.f.T12.inverse()));
+            const double hx = w.m1x, hy = w.m1y;
+            const double Lh = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
+            L.x1[l] = A.b * hx;
+            L.y1[l] = A.a * hy * std::sqrt(Lh);
+            L.x2[l] = A.a * w.u2x;
+            L.y2[l] = A.b * w.u2y;
+        },
+        [&](const LaneSearch &L, int l, int slot) {
+            const PairWork &w = ch.work[slot];
+            // a positive P2 while P1 is inside: a missed valley, searched densely one at a time
+            if (L.fallback(l) || (!(L.g[l] < 0.0) && w.m1g < 0.0 && !inside(*w.s2, w.c1x, w.c1y))) {
+                one_at_a_time(slot);
+                return;
+            }
+            GpResult r{};
+            r.touching = true;
+            r.converged = true;
+            r.evaluations = w.evaluations + static_cast<int>(L.evals[l]);
+            r.p1x = w.m1x;
+            r.p1y = w.m1y;
+            w.f.T12.apply(L.X[l] * w.s1->a, L.Y[l] * w.s1->b, &r.p2x, &r.p2y);
+            egg_contact &out = ch.out[slot];
+            out = egg_contact{};
+            pair_finish(*w.s1, *w.s2, *w.q2, w.f, r, EGG_OK, r.evaluations, set, &out);
+        });
+}
+
+}  // namespace
+
+int batch_contacts(const Scene &sc, const egg_pair *pairs, int npairs, const Settings &set, Level level,
+                   int threads, const BatchOut &out) {
+    int total = 0, rejected = 0, status = EGG_OK;
+    double iterations = 0.0;
+    const int nchunks = npairs / kChunk + (npairs % kChunk != 0);
+#ifdef _OPENMP
+    const int nthreads = threads > 0 ? threads : omp_get_max_threads();
+#pragma omp parallel for ordered schedule(static, 1) num_threads(nthreads) if (nthreads > 1 && nchunks > 1)
+#else
+    (void)threads;
+#endif
+    for (int c = 0; c < nchunks; ++c) {
+        Chunk ch;
+        const int begin = c * kChunk, end = npairs - begin < kChunk ? npairs : begin + kChunk;
+        solve_chunk(sc, pairs, begin, end, set, level, ch);
+#ifdef _OPENMP
+#pragma omp ordered
+#endif
+        for (int k = begin; k < end; ++k) {
+            const egg_contact &r = ch.out[k - begin];
+            rejected += ch.rejected[k - begin];
+            iterations += r.iterations;
+            if (status == EGG_OK) status = r.status;  // the first failure, in pair order
+            if (!r.touching) continue;
+            if (total < out.capacity) {
+                if (out.contacts) out.contacts[total] = r;
+                if (out.which) out.which[total] = k;
+            }
+            ++total;
+        }
+    }
+    *out.count = total;
+    if (out.stats) {
+        *out.stats = egg_batch_stats{};
+        out.stats->pairs = npairs;
+        out.stats->rejected = rejected;
+        out.stats->touching = total;
+        out.stats->iterations = iterations;
+    }
+    return total > out.capacity ? EGG_ERANGE : status;
+}
+
+}  // namespace egg

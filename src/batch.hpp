@@ -1,0 +1,33 @@
+// Scenes: the broad phase over many particles, and the contacts of a list
+// of candidate pairs.  Particles refer to shared shape records by index.
+// Inputs are validated by the C edge (api.cpp).
+#pragma once
+
+#include "eggcontact.h"
+#include "query.hpp"
+
+namespace egg {
+
+struct Scene {
+    const egg_shape *shapes;  // shape records
+    const int *shape_of;      // particle -> shape index
+    const egg_pose *poses;    // per particle
+    int n;                    // particles
+};
+
+// Every pair i < j whose bounding circles overlap (egg_precheck's test),
+// sorted by i then j.  EGG_OK, EGG_ERANGE (count needed in *count) or EGG_ENOMEM.
+int broad_phase(const Scene &scene, egg_pair *pairs, int capacity, int *count);
+
+struct BatchOut {
+    int *which;            // index of the candidate pair of each contact, or NULL
+    egg_contact *contacts; // or NULL
+    int capacity;
+    int *count;
+    egg_batch_stats *stats;  // or NULL
+};
+
+int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,
+                   int threads, const BatchOut &out);
+
+}  // namespace egg

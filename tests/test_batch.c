@@ -1,0 +1,352 @@
+/* Scenes: the broad phase finds exactly the pairs of the all-pairs
+ * pre-check; the batch contacts are exactly the pair-by-pair ones, with any
+ * number of threads; a buffer too small loses nothing; bad input. */
+#include "common.h"
+#include "scene.h"
+
+#include <string.h>
+
+static int pair_less(const void *x, const void *y) {
+    const egg_pair *p = (const egg_pair *)x, *q = (const egg_pair *)y;
+    return p->i != q->i ? (p->i < q->i ? -1 : 1) : (p->j < q->j ? -1 : p->j > q->j);
+}
+
+/* All pairs i < j with egg_precheck == 1, in (i, j) order. */
+static egg_pair *all_pairs(const test_scene *sc, int *count) {
+    int i, j, n = 0, cap = 1024;
+    egg_pair *p = (egg_pair *)malloc(cap * sizeof(egg_pair));
+    for (i = 0; i < sc->n; ++i)
+        for (j = i + 1; j < sc->n; ++j) {
+            if (!egg_precheck(&sc->shapes[sc->shape_of[i]], &sc->poses[i], &sc->shapes[sc->shape_of[j]],
+                              &sc->poses[j]))
+                continue;
+            if (n == cap) p = (egg_pair *)realloc(p, (cap *= 2) * sizeof(egg_pair));
+            p[n].i = i;
+            p[n++].j = j;
+        }
+    *count = n;
+    return p;
+}
+
+static egg_pair *broad(const test_scene *sc, int *count) {
+    egg_pair *p;
+    int need = 0, got = 0;
+    /* first the count alone, then the pairs */
+    int st = egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, NULL, 0, &need);
+    assert_int_equal(st, need > 0 ? EGG_ERANGE : EGG_OK);
+    p = (egg_pair *)malloc((size_t)(need > 0 ? need : 1) * sizeof(egg_pair));
+    assert_int_equal(egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, p, need, &got),
+                     EGG_OK);
+    assert_int_equal(got, need);
+    *count = got;
+    return p;
+}
+
+static void check_broad_phase(int n, double spacing, double offset, unsigned long long seed) {
+    test_scene sc;
+    int nb, na, k;
+    egg_pair *b, *a;
+    assert_true(scene_make(&sc, n, 6, seed, 0.9, 3.0, spacing, offset));
+    b = broad(&sc, &nb);
+    a = all_pairs(&sc, &na);
+    assert_int_equal(nb, na);
+    for (k = 0; k < nb; ++k) { /* same pairs, same (sorted) order */
+        assert_int_equal(b[k].i, a[k].i);
+        assert_int_equal(b[k].j, a[k].j);
+    }
+    print_message("broad phase n=%d spacing=%.2f offset=%g: %d pairs, as all-pairs\n", n, spacing, offset, nb);
+    free(a);
+    free(b);
+    scene_free(&sc);
+}
+
+static void test_broad_phase_exact(void **state) {
+    (void)state;
+    check_broad_phase(100, 0.8, 0.0, 1);
+    check_broad_phase(1000, 0.7, 0.0, 2);
+    check_broad_phase(10000, 0.75, 0.0, 3);
+    check_broad_phase(2000, 0.7, 1e6, 4);    /* far from the origin */
+    check_broad_phase(500, 5.0, -3e3, 5);    /* sparse: few pairs */
+    check_broad_phase(300, 0.2, 0.0, 6);     /* crowded: many particles per cell */
+    check_broad_phase(1, 0.7, 0.0, 7);
+    check_broad_phase(0, 0.7, 0.0, 8);
+}
+
+/* One large particle among many small ones: the cells are sized from the
+   large one, the small ones all share few cells. */
+static void test_broad_phase_polydisperse(void **state) {
+    test_scene sc;
+    int nb, na, k;
+    egg_pair *b, *a;
+    (void)state;
+    assert_true(scene_make(&sc, 800, 3, 9, 0.6, 2.0, 0.7, 0.0));
+    egg_shape_init(&sc.shapes[2], 20.0, 12.0, 0.5);
+    for (k = 0; k < sc.n; ++k) sc.shape_of[k] = k == 400 ? 2 : k % 2;
+    b = broad(&sc, &nb);
+    a = all_pairs(&sc, &na);
+    assert_int_equal(nb, na);
+    for (k = 0; k < nb; ++k) assert_int_equal(pair_less(&a[k], &b[k]), 0);
+    free(a);
+    free(b);
+    scene_free(&sc);
+}
+
+/* Each touching pair's contact equals the one-at-a-time query's, field by
+   field; the others are absent. */
+static void check_batch(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
+                        int threads) {
+    egg_contact *c = (egg_contact *)malloc((size_t)(np > 0 ? np : 1) * sizeof(egg_contact));
+    int *which = (int *)malloc((size_t)(np > 0 ? np : 1) * sizeof(int));
+    int count = -1, k, m = 0, st;
+    egg_batch_stats stats;
+    double iterations = 0.0;
+    st = egg_batch_contacts(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np, level, opt, threads,
+                            which, c, np, &count, &stats);
+    assert_int_equal(st, EGG_OK);
+    for (k = 0; k < np; ++k) {
+        const egg_shape *s1 = &sc->shapes[sc->shape_of[pairs[k].i]], *s2 = &sc->shapes[sc->shape_of[pairs[k].j]];
+        const egg_pose *q1 = &sc->poses[pairs[k].i], *q2 = &sc->poses[pairs[k].j];
+        egg_contact one;
+        int t = 0;
+        if (level == EGG_LEVEL_CONTACT) {
+            assert_int_equal(egg_contact_query(s1, q1, s2, q2, opt, &one), EGG_OK);
+            t = one.touching;
+        } else {
+            assert_int_equal(egg_touching(s1, q1, s2, q2, opt, &t), EGG_OK);
+        }
+        if (!t) continue;
+        assert_true(m < count);
+        assert_int_equal(which[m], k);
+        assert_int_equal(c[m].touching, 1);
+        assert_int_equal(c[m].status, EGG_OK);
+        if (level == EGG_LEVEL_CONTACT) {
+            int f;
+            assert_int_equal(c[m].iterations, one.iterations);
+            /* == on purpose: the same bits (up to the sign of a zero) */
+            assert_true(c[m].overlap == one.overlap);
+            for (f = 0; f < 2; ++f) {
+                assert_true(c[m].point[f] == one.point[f]);
+                assert_true(c[m].normal[f] == one.normal[f]);
+                assert_true(c[m].p1[f] == one.p1[f]);
+                assert_true(c[m].p2[f] == one.p2[f]);
+            }
+        } else {
+            assert_true(c[m].overlap == 0.0 && c[m].point[0] == 0.0 && c[m].normal[0] == 0.0);
+        }
+        ++m;
+    }
+    assert_int_equal(m, count);
+    assert_int_equal(stats.pairs, np);
+    assert_int_equal(stats.touching, count);
+    for (k = 0; k < count; ++k) iterations += c[k].iterations;
+    assert_true(stats.iterations >= iterations);
+    free(c);
+    free(which);
+}
+
+static void test_batch_equals_pair_by_pair(void **state) {
+    static const struct {
+        double kmax, abmax, spacing, offset;
+    } kinds[] = {
+        {0.9, 3.0, 0.7, 0.0},     /* the common path: lock-step */
+        {0.99, 6.0, 0.75, 0.0},   /* elongated and K > 0.9: one at a time */
+        {0.0, 1.0, 0.7, 0.0},     /* circles and ellipses */
+        {0.9, 2.0, 0.65, 1e6},    /* far from the origin */
+        {0.9, 3.0, 0.3, 0.0},     /* crowded: deep overlaps, centres inside */
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof kinds / sizeof kinds[0]; ++i) {
+        test_scene sc;
+        int np;
+        egg_pair *p;
+        assert_true(scene_make(&sc, 1500, 8, 100 + i, kinds[i].kmax, kinds[i].abmax, kinds[i].spacing,
+                               kinds[i].offset));
+        p = broad(&sc, &np);
+        check_batch(&sc, p, np, EGG_LEVEL_CONTACT, NULL, 1);
+        check_batch(&sc, p, np, EGG_LEVEL_TOUCHING, NULL, 1);
+        check_batch(&sc, p, np, EGG_LEVEL_CONTACT, NULL, 3);
+        print_message("batch = pair by pair: scene %d, %d candidate pairs\n", (int)i, np);
+        free(p);
+        scene_free(&sc);
+    }
+}
+
+/* Other solvers and tolerances go through the batch too. */
+static void test_batch_options(void **state) {
+    test_scene sc;
+    int np;
+    egg_pair *p;
+    egg_options o = options_with(EGG_SOLVER_GSL);
+    (void)state;
+    assert_true(scene_make(&sc, 150, 5, 77, 0.9, 3.0, 0.7, 0.0));
+    p = broad(&sc, &np);
+    check_batch(&sc, p, np, EGG_LEVEL_CONTACT, &o, 1);
+    o = options_with(EGG_SOLVER_CHECKED);
+    check_batch(&sc, p, np, EGG_LEVEL_CONTACT, &o, 2);
+    o = options_with(EGG_SOLVER_NEWTON);
+    o.tol = 1e-12;
+    check_batch(&sc, p, np, EGG_LEVEL_CONTACT, &o, 1);
+    o.tol = 1e-3;
+    check_batch(&sc, p, np, EGG_LEVEL_TOUCHING, &o, 1);
+    free(p);
+    scene_free(&sc);
+}
+
+/* The same contacts, bit for bit, from 1, 2, 4 and the default number of threads. */
+static void test_batch_threads(void **state) {
+    test_scene sc;
+    int np, t, count[4];
+    egg_pair *p;
+    egg_contact *c[4];
+    int *w[4];
+    static const int threads[4] = {1, 2, 4, 0};
+    (void)state;
+    assert_true(scene_make(&sc, 6000, 8, 31, 0.95, 4.0, 0.7, 0.0));
+    p = broad(&sc, &np);
+    for (t = 0; t < 4; ++t) {
+        c[t] = (egg_contact *)malloc((size_t)np * sizeof(egg_contact));
+        w[t] = (int *)malloc((size_t)np * sizeof(int));
+        assert_int_equal(egg_batch_contacts(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, p, np,
+                                            EGG_LEVEL_CONTACT, NULL, threads[t], w[t], c[t], np, &count[t], NULL),
+                         EGG_OK);
+        assert_int_equal(count[t], count[0]);
+        assert_memory_equal(c[t], c[0], (size_t)count[0] * sizeof(egg_contact));
+        assert_memory_equal(w[t], w[0], (size_t)count[0] * sizeof(int));
+    }
+    print_message("threads 1, 2, 4, default: %d contacts, identical\n", count[0]);
+    for (t = 0; t < 4; ++t) {
+        free(c[t]);
+        free(w[t]);
+    }
+    free(p);
+    scene_free(&sc);
+}
+
+/* A buffer too small: EGG_ERANGE, the count needed, and the contacts that
+   fit are the first ones of the full answer. */
+static void test_batch_buffer_too_small(void **state) {
+    test_scene sc;
+    int np, full = 0, count = 0, caps[3], k;
+    egg_pair *p;
+    egg_contact *all, *part;
+    int *wall, *wpart;
+    egg_batch_stats stats;
+    (void)state;
+    assert_true(scene_make(&sc, 400, 6, 55, 0.9, 3.0, 0.7, 0.0));
+    p = broad(&sc, &np);
+    all = (egg_contact *)malloc((size_t)np * sizeof(egg_contact));
+    part = (egg_contact *)malloc((size_t)np * sizeof(egg_contact));
+    wall = (int *)malloc((size_t)np * sizeof(int));
+    wpart = (int *)malloc((size_t)np * sizeof(int));
+    assert_int_equal(egg_batch_contacts(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, p, np,
+                                        EGG_LEVEL_CONTACT, NULL, 1, wall, all, np, &full, NULL),
+                     EGG_OK);
+    assert_true(full > 10);
+    caps[0] = 0;
+    caps[1] = full / 3;
+    caps[2] = full - 1;
+    for (k = 0; k < 3; ++k) {
+        memset(part, 0xff, (size_t)np * sizeof(egg_contact));
+        assert_int_equal(egg_batch_contacts(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, p, np,
+                                            EGG_LEVEL_CONTACT, NULL, 2, wpart, part, caps[k], &count, &stats),
+                         EGG_ERANGE);
+        assert_int_equal(count, full);
+        assert_int_equal(stats.touching, full);
+        assert_memory_equal(part, all, (size_t)caps[k] * sizeof(egg_contact));
+        assert_memory_equal(wpart, wall, (size_t)caps[k] * sizeof(int));
+        /* nothing written past the capacity */
+        assert_int_equal(((const unsigned char *)&part[caps[k]])[0], 0xff);
+    }
+    /* the count alone */
+    assert_int_equal(egg_batch_contacts(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, p, np,
+                                        EGG_LEVEL_TOUCHING, NULL, 1, NULL, NULL, 0, &count, NULL),
+                     EGG_ERANGE);
+    assert_int_equal(count, full);
+    /* the broad phase too */
+    {
+        egg_pair *tmp = (egg_pair *)malloc((size_t)np * sizeof(egg_pair));
+        assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, tmp, np - 1, &count),
+                         EGG_ERANGE);
+        assert_int_equal(count, np);
+        free(tmp);
+    }
+    free(all);
+    free(part);
+    free(wall);
+    free(wpart);
+    free(p);
+    scene_free(&sc);
+}
+
+static void test_bad_input(void **state) {
+    egg_shape sh[2], unmade;
+    egg_pose q[3] = {{0, 0, 0}, {1.5, 0, 0}, {3, 0, 0}};
+    int of[3] = {0, 1, 0}, bad_of[3] = {0, 2, 0}, count = 7;
+    egg_pair pr[2] = {{0, 1}, {1, 2}}, self[1] = {{1, 1}}, out_of_range[1] = {{0, 3}}, neg[1] = {{-1, 0}};
+    egg_contact c[4];
+    egg_pair bp[4];
+    egg_options bad;
+    (void)state;
+    egg_shape_init(&sh[0], 1.0, 0.6, 0.5);
+    egg_shape_init(&sh[1], 0.8, 0.8, 0.0);
+    memset(&unmade, 0, sizeof unmade);
+    egg_options_default(&bad);
+    bad.tol = -1.0;
+#define BATCH(n_, sh_, ns_, of_, q_, p_, np_, lvl_, opt_, thr_, cap_, cnt_) \
+    egg_batch_contacts(n_, sh_, ns_, of_, q_, p_, np_, lvl_, opt_, thr_, NULL, c, cap_, cnt_, NULL)
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_OK);
+    assert_int_equal(count, 2);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, NULL), EGG_EINVAL);
+    assert_int_equal(BATCH(-1, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(count, 0);
+    assert_int_equal(BATCH(3, NULL, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 0, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, NULL, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, bad_of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, NULL, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, NULL, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, -2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, self, 1, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, out_of_range, 1, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, neg, 1, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, 0, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, &bad, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, -1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, -4, &count), EGG_EINVAL);
+    q[1].theta = NAN;
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    q[1].theta = 0.0;
+    sh[1] = unmade;
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
+    egg_shape_init(&sh[1], 0.8, 0.8, 0.0);
+    /* empty scenes and lists are fine */
+    assert_int_equal(BATCH(0, NULL, 0, NULL, NULL, NULL, 0, EGG_LEVEL_TOUCHING, NULL, 0, 0, &count), EGG_OK);
+    assert_int_equal(BATCH(3, sh, 2, of, q, NULL, 0, EGG_LEVEL_TOUCHING, NULL, 0, 0, &count), EGG_OK);
+    assert_int_equal(count, 0);
+#undef BATCH
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, 4, &count), EGG_OK);
+    assert_int_equal(count, 2);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, 4, NULL), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, NULL, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, -1, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, bad_of, q, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(-3, sh, 2, of, q, bp, 4, &count), EGG_EINVAL);
+    q[2].x = INFINITY;
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(count, 0);
+    assert_string_not_equal(egg_strerror(EGG_ENOMEM), egg_strerror(12345));
+}
+
+int main(void) {
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_broad_phase_exact),
+        cmocka_unit_test(test_broad_phase_polydisperse),
+        cmocka_unit_test(test_batch_equals_pair_by_pair),
+        cmocka_unit_test(test_batch_options),
+        cmocka_unit_test(test_batch_threads),
+        cmocka_unit_test(test_batch_buffer_too_small),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
