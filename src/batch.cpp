@@ -113,10 +113,10 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
             const PairWork &w = ch.work[slot];
             const egg_shape &A = *w.s1;
             L.set_map(l, CurveMap(A, *w.s2, w.f.T12));
-            L.x1[l] = A.a * w.u1x;
-            L.y1[l] = A.b * w.u1y;
-            L.x2[l] = A.b * w.u1x;
-            L.y2[l] = A.a * w.u1y;
+            LaneSearch::at(L.x1, l) = A.a * w.u1x;
+            LaneSearch::at(L.y1, l) = A.b * w.u1y;
+            LaneSearch::at(L.x2, l) = A.b * w.u1x;
+            LaneSearch::at(L.y2, l) = A.a * w.u1y;
         },
         [&](const LaneSearch &L, int l, int slot) {
             PairWork &w = ch.work[slot];
@@ -125,10 +125,10 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
                 w.evaluations = -1;  // done
                 return;
             }
-            w.m1g = L.g[l];
-            w.m1x = L.X[l] * w.s2->a;
-            w.m1y = L.Y[l] * w.s2->b;
-            w.evaluations = static_cast<int>(L.evals[l]);
+            w.m1g = LaneSearch::at(L.g, l);
+            w.m1x = LaneSearch::at(L.X, l) * w.s2->a;
+            w.m1y = LaneSearch::at(L.Y, l) * w.s2->b;
+            w.evaluations = static_cast<int>(LaneSearch::at(L.evals, l));
         });
     int n2 = 0;
     for (int i = 0; i < n1; ++i) {
@@ -151,25 +151,25 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
             L.set_map(l, CurveMap(A, *w.s1, w.f.T12.inverse()));
             const double hx = w.m1x, hy = w.m1y;
             const double Lh = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
-            L.x1[l] = A.b * hx;
-            L.y1[l] = A.a * hy * std::sqrt(Lh);
-            L.x2[l] = A.a * w.u2x;
-            L.y2[l] = A.b * w.u2y;
+            LaneSearch::at(L.x1, l) = A.b * hx;
+            LaneSearch::at(L.y1, l) = A.a * hy * std::sqrt(Lh);
+            LaneSearch::at(L.x2, l) = A.a * w.u2x;
+            LaneSearch::at(L.y2, l) = A.b * w.u2y;
         },
         [&](const LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
             // a positive P2 while P1 is inside: a missed valley, searched densely one at a time
-            if (L.fallback(l) || (!(L.g[l] < 0.0) && w.m1g < 0.0 && !inside(*w.s2, w.c1x, w.c1y))) {
+            if (L.fallback(l) || (!(LaneSearch::at(L.g, l) < 0.0) && w.m1g < 0.0 && !inside(*w.s2, w.c1x, w.c1y))) {
                 one_at_a_time(slot);
                 return;
             }
             GpResult r{};
             r.touching = true;
             r.converged = true;
-            r.evaluations = w.evaluations + static_cast<int>(L.evals[l]);
+            r.evaluations = w.evaluations + static_cast<int>(LaneSearch::at(L.evals, l));
             r.p1x = w.m1x;
             r.p1y = w.m1y;
-            w.f.T12.apply(L.X[l] * w.s1->a, L.Y[l] * w.s1->b, &r.p2x, &r.p2y);
+            w.f.T12.apply(LaneSearch::at(L.X, l) * w.s1->a, LaneSearch::at(L.Y, l) * w.s1->b, &r.p2x, &r.p2y);
             egg_contact &out = ch.out[slot];
             out = egg_contact{};
             pair_finish(*w.s1, *w.s2, *w.q2, w.f, r, EGG_OK, r.evaluations, set, &out);

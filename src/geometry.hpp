@@ -4,6 +4,7 @@
 #pragma once
 
 #include "eggcontact.h"
+#include "lanes.hpp"  // (before the templated formulas: the vector overloads)
 
 #include <cmath>
 
@@ -14,6 +15,16 @@ namespace egg {
 inline double max2(double a, double b) { return a > b ? a : b; }
 inline double min2(double a, double b) { return a < b ? a : b; }
 inline double norm2(double x, double y) { return std::sqrt(x * x + y * y); }
+
+// The few operations the hot formulas need beyond arithmetic, for double
+// here and for the lock-step vectors (lanes.hpp): the formulas are written
+// once, as templates, for both.
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline double sqrt_of(double x) { return std::sqrt(x); }
+inline double abs_of(double x) { return std::fabs(x); }
+inline double copysign_of(double magnitude, double sign) { return std::copysign(magnitude, sign); }
+inline bool all_of(bool m, bool n) { return m && n; }
+inline bool any_of(bool m, bool n) { return m || n; }
 
 // Point of the boundary x = a cos t, y = b sin t / sqrt(1 + K cos t) and its
 // first two derivatives in t, at (c, s) = (cos t, sin t).
@@ -26,21 +37,24 @@ struct CurvePoint {
 // e = 1 + cos t given separately: callers that know t take e from the half
 // angle, which keeps D = q + K e accurate at the blunt end as K -> 1.  The
 // one place these formulas live (the boundary, the Newton evaluation).
-struct HalfWidth {
-    double u, u1, u2;
+template <class T>
+struct HalfWidthT {
+    T u, u1, u2;
 };
+using HalfWidth = HalfWidthT<double>;
 
+template <class T>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline HalfWidth egg_half_width(double K, double q, double c, double s, double e, double scale) {
+inline HalfWidthT<T> egg_half_width(T K, T q, T c, T s, T e, double scale) {
     // On the curve D >= 1 - K; the clamp keeps a (c, s) that rounding moved
     // off the unit circle from reaching sqrt of a negative number.
-    const double D = max2(q + K * e, q);
-    const double rs = 1.0 / std::sqrt(D);  // D^-1/2
-    const double rD = rs * rs;             // D^-1
-    const double N = q * c + 0.5 * K * e * e;  // = c + (K/2)(1 + c^2), no cancellation
-    return HalfWidth{scale * s * rs, scale * N * rs * rD, scale * s * (1.5 * K * N - D * D) * rs * rD * rD};
+    const T D = max2(q + K * e, q);
+    const T rs = 1.0 / sqrt_of(D);  // D^-1/2
+    const T rD = rs * rs;           // D^-1
+    const T N = q * c + 0.5 * K * e * e;  // = c + (K/2)(1 + c^2), no cancellation
+    return HalfWidthT<T>{scale * s * rs, scale * N * rs * rD, scale * s * (1.5 * K * N - D * D) * rs * rD * rD};
 }
 
 // The egg's boundary point and its derivatives, e = 1 + cos t as above.

@@ -14,66 +14,65 @@
 // of a zero differs).
 #pragma once
 
+#include "lanes.hpp"
 #include "newton.hpp"
 #include "pair.hpp"
 
 namespace egg {
 
-constexpr int kLanes = 8;
+constexpr int kLanes = 8;                  // searches in lock-step
+constexpr int kGroups = kLanes / kWidth;   // vectors per lane array
 
-// States of a lane (doubles, like the rest of the lane data, so that the
-// step loop is one vector type).
+// States of a lane (doubles, like the rest of the lane data).
 constexpr double kStepping = 0.0;  // a trial step d is pending
 constexpr double kLastStep = 1.0;  // converged by a last step to (c, s); its point still to compute
 constexpr double kStopped = 2.0;   // stopped at (c, s) with value g and point (X, Y)
 constexpr double kMaxIter = 3.0;   // max_iter reached: for the one-at-a-time path
 
 struct LaneSearch {
-    // A's boundary in B's scaled frame, per lane (CurveMap's fields)
-    alignas(64) double P[kLanes], Q[kLanes], R[kLanes], S[kLanes], ox[kLanes], oy[kLanes];
-    alignas(64) double KA[kLanes], qA[kLanes], KB[kLanes];
+    // A's boundary in B's scaled frame (CurveMap's fields)
+    Vd P[kGroups], Q[kGroups], R[kGroups], S[kGroups], ox[kGroups], oy[kGroups];
+    Vd KA[kGroups], qA[kGroups], KB[kGroups];
     // the two starts, as directions (x, y) ~ (cos t, sin t)
-    alignas(64) double x1[kLanes], y1[kLanes], x2[kLanes], y2[kLanes];
+    Vd x1[kGroups], y1[kGroups], x2[kGroups], y2[kGroups];
     // the search: point (c, s), value, derivatives, point in B's scaled frame
-    alignas(64) double c[kLanes], s[kLanes], g[kLanes], g1[kLanes], g2[kLanes], X[kLanes], Y[kLanes];
-    alignas(64) double d[kLanes], radius[kLanes], evals[kLanes], state[kLanes];
+    Vd c[kGroups], s[kGroups], g[kGroups], g1[kGroups], g2[kGroups], X[kGroups], Y[kGroups];
+    Vd d[kGroups], radius[kGroups], evals[kGroups], state[kGroups];
 
+    static double &at(Vd *v, int l) { return reinterpret_cast<double *>(v)[l]; }
+    static double at(const Vd *v, int l) { return reinterpret_cast<const double *>(v)[l]; }
     void set_map(int l, const CurveMap &M) {
-        P[l] = M.P; Q[l] = M.Q; R[l] = M.R; S[l] = M.S; ox[l] = M.oxi; oy[l] = M.oeta;
-        KA[l] = M.KA; qA[l] = M.qA; KB[l] = M.KB;
+        at(P, l) = M.P; at(Q, l) = M.Q; at(R, l) = M.R; at(S, l) = M.S; at(ox, l) = M.oxi; at(oy, l) = M.oeta;
+        at(KA, l) = M.KA; at(qA, l) = M.qA; at(KB, l) = M.KB;
     }
-    CurveMap map(int l) const {
-        CurveMap M;
-        M.P = P[l]; M.Q = Q[l]; M.R = R[l]; M.S = S[l]; M.oxi = ox[l]; M.oeta = oy[l];
-        M.KA = KA[l]; M.qA = qA[l]; M.KB = KB[l];
+    CurveMapT<Vd> map(int v) const {
+        CurveMapT<Vd> M;
+        M.P = P[v]; M.Q = Q[v]; M.R = R[v]; M.S = S[v]; M.oxi = ox[v]; M.oeta = oy[v];
+        M.KA = KA[v]; M.qA = qA[v]; M.KB = KB[v];
         return M;
     }
     // the lane's result is not the one-at-a-time search's: repeat it
-    bool fallback(int l) const { return state[l] == kMaxIter || on_ghost_line(KB[l], X[l]); }
+    bool fallback(int l) const { return at(state, l) == kMaxIter || on_ghost_line(at(KB, l), at(X, l)); }
 };
-
-#if defined(__GNUC__) && !defined(__clang__)
-#define EGG_LANE_LOOP _Pragma("omp simd")
-#else
-#define EGG_LANE_LOOP
-#endif
 
 // From the point e at (c, s) (a start, or a step just taken), what
 // newton_minimize does before its next evaluation: stop, take the last
 // step, or set the next trial step d.
-EGG_INLINE void lane_decide(const PotentialAlong &e, double *c, double *s, double *g, double radius, double evals,
-                            double tol, double max_iter, bool sign, double *d, double *state) {
-    const double step = newton_step(e, radius);
-    double cl = *c, sl = *s;
+EGG_INLINE void lanes_decide(const PotentialAlongT<Vd> &e, Vd *c, Vd *s, Vd *g, Vd radius, Vd evals, double tol,
+                             double max_iter, bool sign, Vd *d, Vd *state) {
+    const Vd step = newton_step(e, radius);
+    Vd cl = *c, sl = *s;
     rotate(&cl, &sl, step);
-    const bool inside = sign && e.g < 0.0;  // a boundary point inside: certain
-    const bool last = !inside && std::fabs(step) < tol;
-    const bool miss = !inside && !last && sign && miss_certain(e, step);
-    const bool spent = !inside && !last && !miss && evals >= max_iter;
-    *state = inside || miss ? kStopped : last ? kLastStep : spent ? kMaxIter : kStepping;
-    *c = last ? cl : *c;
-    *s = last ? sl : *s;
-    *g = last ? value_after(e, step) : e.g;
+    const Vm none = Vd{} != Vd{};
+    const Vm inside = sign ? e.g < 0.0 : none;  // a boundary point inside: certain
+    const Vm last = all_of(not_of(inside), abs_of(step) < tol);
+    const Vm miss = sign ? all_of(not_of(any_of(inside, last)), miss_certain(e, step)) : none;
+    const Vm spent = all_of(not_of(any_of(any_of(inside, last), miss)), evals >= max_iter);
+    *state = select(any_of(inside, miss), splat(kStopped),
+                    select(last, splat(kLastStep), select(spent, splat(kMaxIter), splat(kStepping))));
+    *c = select(last, cl, *c);
+    *s = select(last, sl, *s);
+    *g = select(last, value_after(e, step), e.g);
     *d = step;
 }
 
@@ -82,88 +81,95 @@ EGG_INLINE void lane_decide(const PotentialAlong &e, double *c, double *s, doubl
 EGG_INLINE void lanes_run(LaneSearch &L, int n, double tol, int max_iter, Goal goal) {
     const bool sign = goal == Goal::kSign;
     const double iter_cap = max_iter;
+    const Vd lane0 = {0.0, 1.0, 2.0, 3.0};
+    Vm wants_second[kGroups];
     // The starts (newton_from): the first, and the second unless the first
     // is inside or near a minimum, kept when it is lower.
     bool any_second = false;
-    EGG_LANE_LOOP for (int l = 0; l < kLanes; ++l) {
-        const CurveMap M = L.map(l);
-        double c, s;
-        unit(L.x1[l], L.y1[l], &c, &s);
-        const PotentialAlong e = potential_along<true, true>(M, c, s);
-        L.c[l] = c; L.s[l] = s; L.g[l] = e.g; L.g1[l] = e.g1; L.g2[l] = e.g2; L.X[l] = e.X; L.Y[l] = e.Y;
-        const bool second = l < n && !(e.g < 0.0 || near_minimum(e));
-        L.state[l] = second ? 1.0 : 0.0;  // (for now: the second start is wanted)
-        any_second = any_second || second;
+    for (int v = 0; v < kGroups; ++v) {
+        const CurveMapT<Vd> M = L.map(v);
+        Vd c, s;
+        unit(L.x1[v], L.y1[v], &c, &s);
+        const PotentialAlongT<Vd> e = potential_along<true, true>(M, c, s);
+        L.c[v] = c; L.s[v] = s; L.g[v] = e.g; L.g1[v] = e.g1; L.g2[v] = e.g2; L.X[v] = e.X; L.Y[v] = e.Y;
+        const Vm used = lane0 + static_cast<double>(v * kWidth) < static_cast<double>(n);
+        wants_second[v] = all_of(used, not_of(any_of(e.g < 0.0, near_minimum(e))));
+        any_second = any_second || any_lane(wants_second[v]);
+        L.state[v] = select(used, splat(kStepping), splat(kStopped));  // (padding lanes idle)
     }
     if (any_second) {
-        EGG_LANE_LOOP for (int l = 0; l < kLanes; ++l) {
-            const CurveMap M = L.map(l);
-            double c, s;
-            unit(L.x2[l], L.y2[l], &c, &s);
-            const PotentialAlong e = potential_along<true, true>(M, c, s);
-            const bool take = L.state[l] == 1.0 && (c != L.c[l] || s != L.s[l]) && e.g < L.g[l];
-            L.c[l] = take ? c : L.c[l];
-            L.s[l] = take ? s : L.s[l];
-            L.g[l] = take ? e.g : L.g[l];
-            L.g1[l] = take ? e.g1 : L.g1[l];
-            L.g2[l] = take ? e.g2 : L.g2[l];
-            L.X[l] = take ? e.X : L.X[l];
-            L.Y[l] = take ? e.Y : L.Y[l];
+        for (int v = 0; v < kGroups; ++v) {
+            const CurveMapT<Vd> M = L.map(v);
+            Vd c, s;
+            unit(L.x2[v], L.y2[v], &c, &s);
+            const PotentialAlongT<Vd> e = potential_along<true, true>(M, c, s);
+            const Vm take = all_of(all_of(wants_second[v], any_of(c != L.c[v], s != L.s[v])), e.g < L.g[v]);
+            L.c[v] = select(take, c, L.c[v]);
+            L.s[v] = select(take, s, L.s[v]);
+            L.g[v] = select(take, e.g, L.g[v]);
+            L.g1[v] = select(take, e.g1, L.g1[v]);
+            L.g2[v] = select(take, e.g2, L.g2[v]);
+            L.X[v] = select(take, e.X, L.X[v]);
+            L.Y[v] = select(take, e.Y, L.Y[v]);
         }
     }
     bool any = false;
-    EGG_LANE_LOOP for (int l = 0; l < kLanes; ++l) {
-        const PotentialAlong e{L.g[l], L.g1[l], L.g2[l], L.X[l], L.Y[l], 0.0, 0.0};
-        L.radius[l] = kMaxStep;
-        L.evals[l] = 0.0;
-        lane_decide(e, &L.c[l], &L.s[l], &L.g[l], kMaxStep, 0.0, tol, iter_cap, sign, &L.d[l], &L.state[l]);
-        L.state[l] = l < n ? L.state[l] : kStopped;  // (padding lanes idle)
-        any = any || L.state[l] == kStepping;
+    for (int v = 0; v < kGroups; ++v) {
+        const PotentialAlongT<Vd> e{L.g[v], L.g1[v], L.g2[v], L.X[v], L.Y[v], Vd{}, Vd{}};
+        const Vm used = L.state[v] == kStepping;
+        L.radius[v] = splat(kMaxStep);
+        L.evals[v] = Vd{};
+        Vd state;
+        lanes_decide(e, &L.c[v], &L.s[v], &L.g[v], L.radius[v], L.evals[v], tol, iter_cap, sign, &L.d[v], &state);
+        L.state[v] = select(used, state, splat(kStopped));
+        any = any || any_lane(L.state[v] == kStepping);
     }
     // newton_minimize's loop, one evaluation per lane and step
     while (any) {
         any = false;
-        EGG_LANE_LOOP for (int l = 0; l < kLanes; ++l) {
-            const CurveMap M = L.map(l);
-            const bool active = L.state[l] == kStepping;
-            const double c = L.c[l], s = L.s[l], d = L.d[l];
-            const PotentialAlong e{L.g[l], L.g1[l], L.g2[l], L.X[l], L.Y[l], 0.0, 0.0};
-            double ct = c, st = s;
+        for (int v = 0; v < kGroups; ++v) {
+            const Vm active = L.state[v] == kStepping;
+            if (!any_lane(active)) continue;
+            const CurveMapT<Vd> M = L.map(v);
+            const Vd c = L.c[v], s = L.s[v], d = L.d[v];
+            const PotentialAlongT<Vd> e{L.g[v], L.g1[v], L.g2[v], L.X[v], L.Y[v], Vd{}, Vd{}};
+            Vd ct = c, st = s;
             rotate(&ct, &st, d);
-            const PotentialAlong t = potential_along<true, true>(M, ct, st);
-            const double evals = active ? L.evals[l] + 1.0 : L.evals[l];
-            const bool taken = step_taken(t, e, d);
+            const PotentialAlongT<Vd> t = potential_along<true, true>(M, ct, st);
+            const Vd evals = select(active, L.evals[v] + 1.0, L.evals[v]);
+            const Vm taken = step_taken(t, e, d);
             // taken: move there, then stop on a ghost line or decide the next step
-            const double radius_t = min2(kMaxStep, 2.0 * std::fabs(d));
-            double cn = ct, sn = st, gn, dn, state_t;
-            lane_decide(t, &cn, &sn, &gn, radius_t, evals, tol, iter_cap, sign, &dn, &state_t);
-            const bool ghost = on_ghost_line(M.KB, t.X);
+            const Vd radius_t = min2(splat(kMaxStep), 2.0 * abs_of(d));
+            Vd cn = ct, sn = st, gn, dn, state_t;
+            lanes_decide(t, &cn, &sn, &gn, radius_t, evals, tol, iter_cap, sign, &dn, &state_t);
+            const Vm ghost = on_ghost_line(M.KB, t.X);
             // refused: halve the step, unless the iterations are spent or no descent is left
-            const double half = 0.5 * d;
-            const double state_r = evals >= iter_cap ? kMaxIter : std::fabs(half) < tol ? kStopped : kStepping;
-            const bool move = active && taken;
-            L.c[l] = move ? (ghost ? ct : cn) : c;
-            L.s[l] = move ? (ghost ? st : sn) : s;
-            L.g[l] = move ? (ghost ? t.g : gn) : e.g;
-            L.g1[l] = move ? t.g1 : e.g1;
-            L.g2[l] = move ? t.g2 : e.g2;
-            L.X[l] = move ? t.X : e.X;
-            L.Y[l] = move ? t.Y : e.Y;
-            L.d[l] = move ? dn : half;
-            L.radius[l] = move ? radius_t : L.radius[l];
-            L.evals[l] = evals;
-            L.state[l] = !active ? L.state[l] : taken ? (ghost ? kStopped : state_t) : state_r;
-            any = any || L.state[l] == kStepping;
+            const Vd half = 0.5 * d;
+            const Vd state_r = select(evals >= iter_cap, splat(kMaxIter),
+                                      select(abs_of(half) < tol, splat(kStopped), splat(kStepping)));
+            const Vm move = all_of(active, taken);
+            L.c[v] = select(move, select(ghost, ct, cn), c);
+            L.s[v] = select(move, select(ghost, st, sn), s);
+            L.g[v] = select(move, select(ghost, t.g, gn), e.g);
+            L.g1[v] = select(move, t.g1, e.g1);
+            L.g2[v] = select(move, t.g2, e.g2);
+            L.X[v] = select(move, t.X, e.X);
+            L.Y[v] = select(move, t.Y, e.Y);
+            L.d[v] = select(move, dn, half);
+            L.radius[v] = select(move, radius_t, L.radius[v]);
+            L.evals[v] = evals;
+            L.state[v] = select(active, select(taken, select(ghost, splat(kStopped), state_t), state_r), L.state[v]);
+            any = any || any_lane(L.state[v] == kStepping);
         }
     }
     // the last step's point (X, Y) in B's scaled frame
-    EGG_LANE_LOOP for (int l = 0; l < kLanes; ++l) {
-        const CurveMap M = L.map(l);
-        double X, Y;
-        point_along<true>(M, L.c[l], L.s[l], &X, &Y);
-        const bool last = L.state[l] == kLastStep;
-        L.X[l] = last ? X : L.X[l];
-        L.Y[l] = last ? Y : L.Y[l];
+    for (int v = 0; v < kGroups; ++v) {
+        const CurveMapT<Vd> M = L.map(v);
+        Vd X, Y;
+        point_along<true>(M, L.c[v], L.s[v], &X, &Y);
+        const Vm last = L.state[v] == kLastStep;
+        L.X[v] = select(last, X, L.X[v]);
+        L.Y[v] = select(last, Y, L.Y[v]);
     }
 }
 

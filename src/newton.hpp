@@ -26,10 +26,11 @@ enum class Goal {
 
 // Rotate (c, s) by the angle 2 atan(d/2) (= d - d^3/12 + ...): an exact
 // rotation from one division, which keeps (c, s) on the unit circle.
-inline void rotate(double *c, double *s, double d) {
-    const double u = 0.5 * d, den = 1.0 / (1.0 + u * u);
-    const double cd = (1.0 - u * u) * den, sd = 2.0 * u * den;
-    const double c0 = *c;
+template <class T>
+inline void rotate(T *c, T *s, T d) {
+    const T u = 0.5 * d, den = 1.0 / (1.0 + u * u);
+    const T cd = (1.0 - u * u) * den, sd = 2.0 * u * den;
+    const T c0 = *c;
     *c = c0 * cd - *s * sd;
     *s = *s * cd + c0 * sd;
 }
@@ -45,24 +46,33 @@ inline double newton_step(const PotentialAlong &e, double radius) {
     const double d = e.g2 > 0.0 ? -e.g1 / e.g2 : (e.g1 > 0.0 ? -radius : radius);
     return std::fabs(d) > radius ? std::copysign(radius, d) : d;
 }
+template <class T>  // (the lanes: both sides computed, one selected)
+inline T newton_step(const PotentialAlongT<T> &e, T radius) {
+    const T d = select(e.g2 > 0.0, -e.g1 / e.g2, select(e.g1 > 0.0, -radius, radius));
+    return select(abs_of(d) > radius, copysign_of(radius, d), d);
+}
 
 // The trial t, a step d from e, is taken.
-inline bool step_taken(const PotentialAlong &t, const PotentialAlong &e, double d) {
-    return t.g <= e.g || (e.g2 > 0.0 && std::fabs(d) < kQuadratic);
+template <class T>
+inline auto step_taken(const PotentialAlongT<T> &t, const PotentialAlongT<T> &e, T d) {
+    return any_of(t.g <= e.g, all_of(e.g2 > 0.0, abs_of(d) < kQuadratic));
 }
 
 // kSign on a near miss: the quadratic model's minimum, g - |g1 d|/2, is
 // above 0 by the decrease it predicts (a cubic term as large as the
 // quadratic one would still leave it positive).
-inline bool miss_certain(const PotentialAlong &e, double d) {
-    return e.g2 > 0.0 && std::fabs(d) < 0.25 && e.g > std::fabs(e.g1 * d);
+template <class T>
+inline auto miss_certain(const PotentialAlongT<T> &e, T d) {
+    return all_of(all_of(e.g2 > 0.0, abs_of(d) < 0.25), e.g > abs_of(e.g1 * d));
 }
 
 // A start from which Newton takes a short step towards a minimum.
-inline bool near_minimum(const PotentialAlong &e) { return e.g2 > 0.0 && std::fabs(e.g1) < 0.5 * e.g2; }
+template <class T>
+inline auto near_minimum(const PotentialAlongT<T> &e) { return all_of(e.g2 > 0.0, abs_of(e.g1) < 0.5 * e.g2); }
 
 // The value after the last (tiny) step, by Taylor (error ~ g3 d^3).
-inline double value_after(const PotentialAlong &e, double d) { return e.g + d * (e.g1 + 0.5 * d * e.g2); }
+template <class T>
+inline T value_after(const PotentialAlongT<T> &e, T d) { return e.g + d * (e.g1 + 0.5 * d * e.g2); }
 
 // obj(c, s) returns a PotentialAlong (value, two derivatives, point),
 // obj.point(c, s, &X, &Y) the point alone, and obj.suspicious(point) tells where the search should stop and be looked at

@@ -5,6 +5,7 @@
 #include "geometry.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace egg {
 
@@ -53,20 +54,23 @@ inline Frame frame_between(const egg_shape &sa, const egg_pose &qa, double ca, d
 // derivatives in A's boundary parameter t, and the point in B's frame scaled
 // by B's radii (xi = X / a_B, eta = Y / b_B), where the potential is simply
 // xi^2 + eta^2 (1 + K xi) - 1.
-struct PotentialAlong {
-    double g, g1, g2;  // potential and d/dt, d2/dt2
-    double X, Y;       // the boundary point of A, in B's scaled frame
-    double X1, Y1;     // its derivative in t
+template <class T>
+struct PotentialAlongT {
+    T g, g1, g2;  // potential and d/dt, d2/dt2
+    T X, Y;       // the boundary point of A, in B's scaled frame
+    T X1, Y1;     // its derivative in t
 };
+using PotentialAlong = PotentialAlongT<double>;
 
 // A's boundary mapped into B's scaled frame: (xi, eta) = M (cos t, y(t)/b_A)
 // + o, M folding in the rotation and both eggs' radii, made once per search.
-struct CurveMap {
-    double P, Q, R, S, oxi, oeta;  // xi = P c + Q u + oxi, eta = R c + S u + oeta, u = y / b_A
-    double KA, qA, KB;             // K of A, 1 - K of A, K of B
+template <class V>
+struct CurveMapT {
+    V P, Q, R, S, oxi, oeta;  // xi = P c + Q u + oxi, eta = R c + S u + oeta, u = y / b_A
+    V KA, qA, KB;             // K of A, 1 - K of A, K of B
 
-    CurveMap() = default;
-    CurveMap(const egg_shape &A, const egg_shape &B, const Frame &T) {
+    CurveMapT() = default;
+    CurveMapT(const egg_shape &A, const egg_shape &B, const Frame &T) {
         const double ia = 1.0 / B.a, ib = 1.0 / B.b;
         P = T.r00 * A.a * ia;
         Q = T.r01 * A.b * ia;
@@ -79,6 +83,7 @@ struct CurveMap {
         KB = B.K;
     }
 };
+using CurveMap = CurveMapT<double>;
 
 #if defined(__GNUC__)
 #define EGG_INLINE inline __attribute__((always_inline))
@@ -88,20 +93,21 @@ struct CurveMap {
 
 // The point of A's boundary at (c, s) in B's scaled frame, alone (u as in
 // egg_half_width, without the derivatives).
-template <bool EggA>
-inline void point_along(const CurveMap &M, double c, double s, double *X, double *Y) {
-    const double u = EggA ? s / std::sqrt(max2(M.qA + M.KA * (1.0 + c), M.qA)) : s;
+template <bool EggA, class T>
+inline void point_along(const CurveMapT<T> &M, T c, T s, T *X, T *Y) {
+    T u = s;
+    if (EggA) u = s / sqrt_of(max2(M.qA + M.KA * (1.0 + c), M.qA));
     *X = M.P * c + M.Q * u + M.oxi;
     *Y = M.R * c + M.S * u + M.oeta;
 }
 
 // The hot function of the library: inlined into the Newton loop.  The
 // clamped potential (NOTES.md): in the ghost zone 1 + K xi <= 0 it is xi^2 - 1.
-template <bool EggA, bool EggB>
-EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s) {
-    double u, u1, u2;  // y / b_A and its derivatives
+template <bool EggA, bool EggB, class T>
+EGG_INLINE PotentialAlongT<T> potential_along(const CurveMapT<T> &M, T c, T s) {
+    T u, u1, u2;  // y / b_A and its derivatives
     if (EggA) {
-        const HalfWidth h = egg_half_width(M.KA, M.qA, c, s, 1.0 + c, 1.0);
+        const HalfWidthT<T> h = egg_half_width(M.KA, M.qA, c, s, 1.0 + c, 1.0);
         u = h.u;
         u1 = h.u1;
         u2 = h.u2;
@@ -110,32 +116,40 @@ EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s)
         u1 = c;
         u2 = -s;
     }
-    PotentialAlong r;
+    PotentialAlongT<T> r;
     r.X = M.P * c + M.Q * u + M.oxi;
     r.Y = M.R * c + M.S * u + M.oeta;
     r.X1 = M.Q * u1 - M.P * s;
     r.Y1 = M.S * u1 - M.R * s;
-    const double X2 = M.Q * u2 - M.P * c;
-    const double Y2 = M.S * u2 - M.R * c;
-    const double gx = r.X * r.X, gx1 = 2.0 * r.X * r.X1, gx2 = 2.0 * (r.X1 * r.X1 + r.X * X2);
-    double L = 1.0;
+    const T X2 = M.Q * u2 - M.P * c;
+    const T Y2 = M.S * u2 - M.R * c;
+    const T gx = r.X * r.X, gx1 = 2.0 * r.X * r.X1, gx2 = 2.0 * (r.X1 * r.X1 + r.X * X2);
+    T L = T{} + 1.0;  // (1 in every lane)
     if (EggB) {
         L = 1.0 + M.KB * r.X;
-        if (L <= 0.0) {
-            r.g = gx - 1.0;
-            r.g1 = gx1;
-            r.g2 = gx2;
-            return r;
+        if constexpr (std::is_same<T, double>::value) {
+            if (L <= 0.0) {
+                r.g = gx - 1.0;
+                r.g1 = gx1;
+                r.g2 = gx2;
+                return r;
+            }
         }
     }
-    const double yy = r.Y * r.Y, yy1 = 2.0 * r.Y * r.Y1, yy2 = 2.0 * (r.Y1 * r.Y1 + r.Y * Y2);
+    const T yy = r.Y * r.Y, yy1 = 2.0 * r.Y * r.Y1, yy2 = 2.0 * (r.Y1 * r.Y1 + r.Y * Y2);
     r.g = gx + yy * L - 1.0;
     r.g1 = gx1 + yy1 * L;
     r.g2 = gx2 + yy2 * L;
     if (EggB) {
-        const double kX1 = M.KB * r.X1;
+        const T kX1 = M.KB * r.X1;
         r.g1 += yy * kX1;
         r.g2 += 2.0 * yy1 * kX1 + yy * M.KB * X2;
+        if constexpr (!std::is_same<T, double>::value) {  // (lanes: the ghost zone by selection)
+            const auto ghost = L <= 0.0;
+            r.g = select(ghost, gx - 1.0, r.g);
+            r.g1 = select(ghost, gx1, r.g1);
+            r.g2 = select(ghost, gx2, r.g2);
+        }
     }
     return r;
 }
@@ -145,7 +159,8 @@ EGG_INLINE PotentialAlong potential_along(const CurveMap &M, double c, double s)
 // 1/K^2 - 1, rather than near the egg's own minimum: a search stopping there
 // deserves a second look.  (The region 1 + K xi < (1 - K)/2 lies beyond
 // x = -a: no interior point.)  Never for an ellipse (KB = 0).
-inline bool on_ghost_line(double KB, double xi) { return 1.0 + KB * xi < 0.5 * (1.0 - KB); }
+template <class T>
+inline auto on_ghost_line(T KB, T xi) { return 1.0 + KB * xi < 0.5 * (1.0 - KB); }
 
 // Gradient of B's clamped potential at a point of B's frame.
 inline void potential_gradient(const egg_shape &B, double X, double Y, double *gx, double *gy) {
