@@ -169,15 +169,21 @@ typedef struct egg_batch_stats {
     double reserved[4];  /* room to grow; zero */
 } egg_batch_stats;
 
-/* Broad phase: every pair i < j whose bounding circles overlap (exactly the
-   pairs for which egg_precheck answers 1), sorted by i, then j, in O(n)
-   expected time for a packed assembly (a hashed uniform grid; it allocates
-   O(n) memory for the call).  Writes at most `capacity` pairs; *count is the
-   number of pairs.  EGG_ERANGE when they did not all fit (then call again
-   with capacity >= *count: only the count is meaningful), EGG_ENOMEM if the
-   grid could not be allocated.  pairs may be NULL when capacity is 0. */
+/* Broad phase: every pair i < j whose bounding circles come within `margin`
+   (>= 0) of each other: |c_i - c_j| <= rcheck_i + rcheck_j + margin.  With
+   margin 0 these are exactly the pairs for which egg_precheck answers 1; a
+   margin > 0 gives a Verlet neighbour list, valid until some pair has
+   closed in by `margin` (e.g. until twice the largest displacement since
+   the call exceeds it).  Sorted by i, then j; O(n) expected time for a
+   packed assembly (a hashed uniform grid; the call allocates O(n) memory).
+   Writes at most `capacity` pairs; *count is the number of pairs.
+   EGG_ERANGE when they did not all fit (call again with capacity >= *count:
+   only the count is meaningful then), EGG_ENOMEM if the grid could not be
+   allocated.  pairs may be NULL when capacity is 0.  (Coordinate
+   differences must square without overflow, |dx| < 1e150.) */
 EGG_API int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
-                            const egg_pose *poses, egg_pair *pairs, int capacity, int *count);
+                            const egg_pose *poses, double margin,
+                            egg_pair *pairs, int capacity, int *count);
 
 /* Contacts of the candidate pairs pairs[0 .. npairs) (from egg_broad_phase
    or the caller's own neighbour list, any order).  For each touching pair,

@@ -124,12 +124,13 @@ int egg_wall_query(const egg_shape *s, const egg_pose *q, const double origin[2]
 }
 
 int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
-                    egg_pair *pairs, int capacity, int *count) {
+                    double margin, egg_pair *pairs, int capacity, int *count) {
     if (count) *count = 0;
     egg::Scene sc;
-    if (!count || capacity < 0 || (capacity > 0 && !pairs) || !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
+    if (!count || capacity < 0 || (capacity > 0 && !pairs) || !(margin >= 0.0) || !(margin <= 1e50) ||
+        !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
         return EGG_EINVAL;
-    return egg::broad_phase(sc, pairs, capacity, count);
+    return egg::broad_phase(sc, margin, pairs, capacity, count);
 }
 
 int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,

@@ -15,9 +15,9 @@ struct Scene {
     int n;                    // particles
 };
 
-// Every pair i < j whose bounding circles overlap (egg_precheck's test),
-// sorted by i then j.  EGG_OK, EGG_ERANGE (count needed in *count) or EGG_ENOMEM.
-int broad_phase(const Scene &scene, egg_pair *pairs, int capacity, int *count);
+// Every pair i < j whose bounding circles come within margin (0: egg_precheck's
+// test), sorted by i then j.  EGG_OK, EGG_ERANGE (count needed in *count) or EGG_ENOMEM.
+int broad_phase(const Scene &scene, double margin, egg_pair *pairs, int capacity, int *count);
 
 struct BatchOut {
     int *which;            // index of the candidate pair of each contact, or NULL

@@ -1,5 +1,5 @@
 // Broad phase: a uniform grid of square cells twice the largest bounding
-// radius wide, so that two particles whose bounding circles overlap lie in
+// radius wide (plus the margin), so that two particles whose bounding circles overlap lie in
 // the same or in neighbouring cells.  Cells are hashed into a table of at
 // least 2n buckets (a scene spread over a huge area costs no more memory
 // than a packed one), filled by a counting sort: O(n) expected time for a
@@ -37,7 +37,7 @@ inline std::int64_t cell_of(double v, double low, double side) {
     return k < 4e15 ? static_cast<std::int64_t>(k) : static_cast<std::int64_t>(4e15);
 }
 
-bool make_grid(const Scene &sc, Grid *g) {
+bool make_grid(const Scene &sc, double margin, Grid *g) {
     const std::size_t n = static_cast<std::size_t>(sc.n);
     std::size_t buckets = 16;
     while (buckets < 2 * n) buckets *= 2;
@@ -59,7 +59,7 @@ bool make_grid(const Scene &sc, Grid *g) {
         xlow = sc.poses[i].x < xlow ? sc.poses[i].x : xlow;
         ylow = sc.poses[i].y < ylow ? sc.poses[i].y : ylow;
     }
-    side *= 2.0;
+    side = 2.0 * side + margin;
     for (std::size_t b = 0; b <= buckets; ++b) g->start[b] = 0;
     for (std::size_t i = 0; i < n; ++i) {
         g->cx[i] = cell_of(sc.poses[i].x, xlow, side);
@@ -77,11 +77,11 @@ bool make_grid(const Scene &sc, Grid *g) {
 
 }  // namespace
 
-int broad_phase(const Scene &sc, egg_pair *pairs, int capacity, int *count) {
+int broad_phase(const Scene &sc, double margin, egg_pair *pairs, int capacity, int *count) {
     *count = 0;
     if (sc.n < 2) return EGG_OK;
     Grid g;
-    if (!make_grid(sc, &g)) return EGG_ENOMEM;
+    if (!make_grid(sc, margin, &g)) return EGG_ENOMEM;
     long long total = 0;
     bool writing = true;  // false once a particle's pairs did not fit
     for (int i = 0; i < sc.n; ++i) {
@@ -96,8 +96,9 @@ int broad_phase(const Scene &sc, egg_pair *pairs, int capacity, int *count) {
                     const int j = static_cast<int>(g.order[p]);
                     if (j <= i || g.cx[j] != x || g.cy[j] != y) continue;  // (a hash collision)
                     const egg_pose &qj = sc.poses[j];
-                    const double ddx = qi.x - qj.x, ddy = qi.y - qj.y, rs = ri + sc.shapes[sc.shape_of[j]].rcheck;
-                    if (ddx * ddx + ddy * ddy > rs * rs) continue;  // egg_precheck's test
+                    const double ddx = qi.x - qj.x, ddy = qi.y - qj.y;
+                    const double rs = ri + sc.shapes[sc.shape_of[j]].rcheck + margin;
+                    if (ddx * ddx + ddy * ddy > rs * rs) continue;  // (margin 0: egg_precheck's test)
                     if (writing && total < capacity) pairs[total] = egg_pair{i, j};
                     else writing = false;
                     ++total;

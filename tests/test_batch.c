@@ -32,10 +32,10 @@ static egg_pair *broad(const test_scene *sc, int *count) {
     egg_pair *p;
     int need = 0, got = 0;
     /* first the count alone, then the pairs */
-    int st = egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, NULL, 0, &need);
+    int st = egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, 0.0, NULL, 0, &need);
     assert_int_equal(st, need > 0 ? EGG_ERANGE : EGG_OK);
     p = (egg_pair *)malloc((size_t)(need > 0 ? need : 1) * sizeof(egg_pair));
-    assert_int_equal(egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, p, need, &got),
+    assert_int_equal(egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, 0.0, p, need, &got),
                      EGG_OK);
     assert_int_equal(got, need);
     *count = got;
@@ -70,6 +70,37 @@ static void test_broad_phase_exact(void **state) {
     check_broad_phase(300, 0.2, 0.0, 6);     /* crowded: many particles per cell */
     check_broad_phase(1, 0.7, 0.0, 7);
     check_broad_phase(0, 0.7, 0.0, 8);
+}
+
+/* A margin (a Verlet list): exactly the pairs within r1 + r2 + margin, a
+   superset of the margin-0 pairs. */
+static void test_broad_phase_margin(void **state) {
+    test_scene sc;
+    int need = 0, got = 0, i, j, k = 0;
+    const double margin = 0.15;
+    egg_pair *p;
+    (void)state;
+    assert_true(scene_make(&sc, 3000, 6, 12, 0.9, 3.0, 0.8, 50.0));
+    egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, margin, NULL, 0, &need);
+    p = (egg_pair *)malloc((size_t)need * sizeof(egg_pair));
+    assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, margin, p, need, &got),
+                     EGG_OK);
+    for (i = 0; i < sc.n; ++i)
+        for (j = i + 1; j < sc.n; ++j) {
+            const double dx = sc.poses[i].x - sc.poses[j].x, dy = sc.poses[i].y - sc.poses[j].y;
+            const double r = sc.shapes[sc.shape_of[i]].rcheck + sc.shapes[sc.shape_of[j]].rcheck + margin;
+            if (dx * dx + dy * dy > r * r) continue;
+            assert_true(k < got);
+            assert_int_equal(p[k].i, i);
+            assert_int_equal(p[k].j, j);
+            ++k;
+        }
+    assert_int_equal(k, got);
+    egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.0, NULL, 0, &need);
+    assert_true(need < got);
+    print_message("margin %.2f: %d pairs (margin 0: %d)\n", margin, got, need);
+    free(p);
+    scene_free(&sc);
 }
 
 /* One large particle among many small ones: the cells are sized from the
@@ -266,7 +297,7 @@ static void test_batch_buffer_too_small(void **state) {
     /* the broad phase too */
     {
         egg_pair *tmp = (egg_pair *)malloc((size_t)np * sizeof(egg_pair));
-        assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, tmp, np - 1, &count),
+        assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.0, tmp, np - 1, &count),
                          EGG_ERANGE);
         assert_int_equal(count, np);
         free(tmp);
@@ -325,15 +356,18 @@ static void test_bad_input(void **state) {
     assert_int_equal(BATCH(3, sh, 2, of, q, NULL, 0, EGG_LEVEL_TOUCHING, NULL, 0, 0, &count), EGG_OK);
     assert_int_equal(count, 0);
 #undef BATCH
-    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, 4, &count), EGG_OK);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, 0.0, bp, 4, &count), EGG_OK);
     assert_int_equal(count, 2);
-    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, 4, NULL), EGG_EINVAL);
-    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, NULL, 4, &count), EGG_EINVAL);
-    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, -1, &count), EGG_EINVAL);
-    assert_int_equal(egg_broad_phase(3, sh, 2, bad_of, q, bp, 4, &count), EGG_EINVAL);
-    assert_int_equal(egg_broad_phase(-3, sh, 2, of, q, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, 0.0, bp, 4, NULL), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, 0.0, NULL, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, -1e-9, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, NAN, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, INFINITY, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, 0.0, bp, -1, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, bad_of, q, 0.0, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(-3, sh, 2, of, q, 0.0, bp, 4, &count), EGG_EINVAL);
     q[2].x = INFINITY;
-    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, bp, 4, &count), EGG_EINVAL);
+    assert_int_equal(egg_broad_phase(3, sh, 2, of, q, 0.0, bp, 4, &count), EGG_EINVAL);
     assert_int_equal(count, 0);
     assert_string_not_equal(egg_strerror(EGG_ENOMEM), egg_strerror(12345));
 }
@@ -343,6 +377,7 @@ int main(void) {
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_broad_phase_exact),
         cmocka_unit_test(test_broad_phase_polydisperse),
+        cmocka_unit_test(test_broad_phase_margin),
         cmocka_unit_test(test_batch_equals_pair_by_pair),
         cmocka_unit_test(test_batch_options),
         cmocka_unit_test(test_batch_threads),
