@@ -88,7 +88,7 @@ $(SHARED): $(OBJECTS)
 	ln -sf $(SONAME) $(BUILD)/lib/libeggcontact.so
 
 # the examples, linked statically so that they run from the build tree
-examples: $(BUILD)/examples/contact_demo $(FORTRAN_EXAMPLES)
+examples: $(BUILD)/examples/contact_demo $(BUILD)/examples/scene_demo $(FORTRAN_EXAMPLES)
 
 $(BUILD)/examples/%: examples/%.c $(STATIC)
 	@mkdir -p $(@D)
@@ -103,9 +103,12 @@ $(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce
 deps:
 	@sh scripts/install-deps
 
+# the main job: a few hundred eggs settled in a box, a summary and a picture
+# (DEMO_ARGS="--n 2000 --K 0.95 --aspect 3 --seed 7 --threads 2" changes the scene)
+DEMO_ARGS ?=
 demo: deps
 	@$(MAKE) --no-print-directory examples
-	$(BUILD)/examples/contact_demo
+	$(BUILD)/examples/scene_demo --svg $(BUILD)/scene.svg $(DEMO_ARGS)
 
 test: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release

@@ -4,6 +4,16 @@ if(BUILD_TESTING)
   add_test(NAME example_contact_demo COMMAND contact_demo)
 endif()
 
+# the main job (make demo): a settled scene, its summary and picture
+add_executable(scene_demo scene_demo.c)
+target_link_libraries(scene_demo PRIVATE eggcontact m)
+if(BUILD_TESTING)
+  # (fails on NaN, an egg out of the box, or an overlap beyond 5% of a size)
+  add_test(NAME example_scene_demo COMMAND scene_demo --n 300 --steps 1500 --threads 2 --svg scene_test.svg)
+  add_test(NAME example_scene_demo_svg COMMAND sh -c "grep -c '<path' scene_test.svg | grep -qx 301 && grep -q '<circle' scene_test.svg")
+  set_tests_properties(example_scene_demo_svg PROPERTIES DEPENDS example_scene_demo)
+endif()
+
 if(EGG_WITH_FORTRAN)
   # the legacy-style Fortran DEM example (one file in fixed form)
   add_executable(settle fortran/settle.f90 fortran/pairforce.f)
