@@ -131,9 +131,10 @@ sanitize: deps
 	cmake --build $(BUILD)/asan -j 2
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(BUILD)/asan \
 	    --output-on-failure -j 2 -E "consumers|exported_symbols|abi_baseline|clones_same_bits|bench_quick"
-	# (without the ifunc clones: their resolver runs in the loader, before
+	# (without OpenMP, whose runtime is not instrumented, and without the ifunc
+	# clones: their resolver runs in the loader, before
 	# ThreadSanitizer's runtime is up, and crashes instrumented)
-	cmake -S . -B $(BUILD)/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEGG_WITH_FORTRAN=OFF \
+	cmake -S . -B $(BUILD)/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEGG_WITH_FORTRAN=OFF -DEGG_WITH_OPENMP=OFF \
 	    -DCMAKE_C_FLAGS="-fsanitize=thread" -DCMAKE_CXX_FLAGS="-fsanitize=thread -DEGG_NO_CLONES" \
 	    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread"
 	cmake --build $(BUILD)/tsan -j 2 --target test_solvers

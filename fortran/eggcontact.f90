@@ -17,10 +17,12 @@ module eggcontact
   private
 
   ! version (the header's EGG_VERSION_*)
-  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 0, EGG_VERSION_MINOR = 1, EGG_VERSION_PATCH = 0
+  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 0, EGG_VERSION_MINOR = 2, EGG_VERSION_PATCH = 0
   ! status codes
   integer(c_int), parameter, public :: EGG_OK = 0, EGG_EINVAL = 1, EGG_ENOCONV = 2, EGG_EMISMATCH = 3, &
-                                       EGG_ERANGE = 4
+                                       EGG_ERANGE = 4, EGG_ENOMEM = 5
+  ! query levels of egg_batch_contacts
+  integer(c_int), parameter, public :: EGG_LEVEL_TOUCHING = 1, EGG_LEVEL_CONTACT = 2
   ! solvers
   integer(c_int), parameter, public :: EGG_SOLVER_NEWTON = 0, EGG_SOLVER_GSL = 1, EGG_SOLVER_CHECKED = 2
   ! shape kinds
@@ -54,8 +56,21 @@ module eggcontact
     real(c_double) :: reserved(4)
   end type egg_contact
 
+  ! Scenes.  Particle indices are 0-based, as in C: pairs(k)%i + 1 is the
+  ! Fortran index of the particle, and shape_of(p) is 0-based too.
+  type, bind(C), public :: egg_pair
+    integer(c_int) :: i, j
+  end type egg_pair
+
+  type, bind(C), public :: egg_batch_stats
+    integer(c_int) :: pairs, rejected, touching
+    real(c_double) :: iterations
+    real(c_double) :: reserved(4)
+  end type egg_batch_stats
+
   public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
-            egg_contact_query, egg_wall_query, egg_strerror, egg_version_string
+            egg_contact_query, egg_wall_query, egg_broad_phase, egg_batch_contacts, egg_strerror, &
+            egg_version_string
 
   ! The C functions without optional arguments are bound directly.
   interface
@@ -84,6 +99,19 @@ module eggcontact
       type(egg_pose), intent(in) :: q1, q2
       integer(c_int) :: egg_precheck
     end function egg_precheck
+
+    function egg_broad_phase(n, shapes, nshapes, shape_of, poses, margin, pairs, capacity, count) &
+        bind(C, name="egg_broad_phase")
+      import :: egg_shape, egg_pose, egg_pair, c_int, c_double
+      integer(c_int), value :: n, nshapes, capacity
+      type(egg_shape), intent(in) :: shapes(*)
+      integer(c_int), intent(in) :: shape_of(*)
+      type(egg_pose), intent(in) :: poses(*)
+      real(c_double), value :: margin
+      type(egg_pair), intent(inout) :: pairs(*)
+      integer(c_int), intent(out) :: count
+      integer(c_int) :: egg_broad_phase
+    end function egg_broad_phase
   end interface
 
   ! The ones whose options may be NULL, behind module procedures with an
@@ -116,6 +144,19 @@ module eggcontact
       type(egg_contact), intent(inout) :: out
       integer(c_int) :: c_wall_query
     end function c_wall_query
+
+    function c_batch_contacts(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
+                              contacts, capacity, count, stats) bind(C, name="egg_batch_contacts")
+      import :: egg_shape, egg_pose, egg_pair, c_ptr, c_int
+      integer(c_int), value :: n, nshapes, npairs, level, threads, capacity
+      type(egg_shape), intent(in) :: shapes(*)
+      integer(c_int), intent(in) :: shape_of(*)
+      type(egg_pose), intent(in) :: poses(*)
+      type(egg_pair), intent(in) :: pairs(*)
+      type(c_ptr), value :: opt, which, contacts, stats
+      integer(c_int), intent(out) :: count
+      integer(c_int) :: c_batch_contacts
+    end function c_batch_contacts
 
     function c_strerror(status) bind(C, name="egg_strerror")
       import :: c_ptr, c_int
@@ -172,6 +213,32 @@ contains
     integer(c_int) :: egg_wall_query
     egg_wall_query = c_wall_query(s, q, origin, normal, options_pointer(opt), out)
   end function egg_wall_query
+
+  ! which, contacts and stats may each be absent (not wanted); opt absent
+  ! means the defaults.  which and contacts hold `capacity` entries.
+  function egg_batch_contacts(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
+                              contacts, capacity, count, stats)
+    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
+    type(egg_shape), intent(in) :: shapes(*)
+    integer(c_int), intent(in) :: shape_of(*)
+    type(egg_pose), intent(in) :: poses(*)
+    type(egg_pair), intent(in) :: pairs(*)
+    type(egg_options), intent(in), optional, target :: opt
+    integer(c_int), intent(inout), optional, target :: which(*)
+    type(egg_contact), intent(inout), optional, target :: contacts(*)
+    integer(c_int), intent(out) :: count
+    type(egg_batch_stats), intent(inout), optional, target :: stats
+    integer(c_int) :: egg_batch_contacts
+    type(c_ptr) :: pw, pc, ps
+    pw = c_null_ptr
+    pc = c_null_ptr
+    ps = c_null_ptr
+    if (present(which) .and. capacity > 0) pw = c_loc(which(1))
+    if (present(contacts) .and. capacity > 0) pc = c_loc(contacts(1))
+    if (present(stats)) ps = c_loc(stats)
+    egg_batch_contacts = c_batch_contacts(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
+                                          options_pointer(opt), threads, pw, pc, capacity, count, ps)
+  end function egg_batch_contacts
 
   ! A NUL-terminated static C string as a Fortran character value.
   function from_c_string(p) result(text)

@@ -15,7 +15,7 @@
 
 /* The one source of the version: both build systems read these lines. */
 #define EGG_VERSION_MAJOR 0
-#define EGG_VERSION_MINOR 1
+#define EGG_VERSION_MINOR 2
 #define EGG_VERSION_PATCH 0
 
 #if defined(_WIN32) && defined(EGG_BUILD_SHARED)

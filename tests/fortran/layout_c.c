@@ -32,6 +32,12 @@ int egg_test_c_layout(int *out, int max) {
     PUT(offsetof(egg_contact, iterations)); PUT(offsetof(egg_contact, overlap));
     PUT(offsetof(egg_contact, point)); PUT(offsetof(egg_contact, normal)); PUT(offsetof(egg_contact, p1));
     PUT(offsetof(egg_contact, p2)); PUT(offsetof(egg_contact, reserved));
+    PUT(sizeof(egg_pair));
+    PUT(offsetof(egg_pair, i)); PUT(offsetof(egg_pair, j));
+    PUT(sizeof(egg_batch_stats));
+    PUT(offsetof(egg_batch_stats, pairs)); PUT(offsetof(egg_batch_stats, rejected));
+    PUT(offsetof(egg_batch_stats, touching)); PUT(offsetof(egg_batch_stats, iterations));
+    PUT(offsetof(egg_batch_stats, reserved));
     return n;
 }
 

@@ -21,6 +21,7 @@ program test_fortran
   call test_pairs()
   call test_wall()
   call test_same_bits_as_c()
+  call test_scene()
   call test_texts()
   if (failures /= 0) then
     print '(i0,a)', failures, ' check(s) failed'
@@ -69,6 +70,48 @@ contains
     s%a = 3d0  ! edited by hand: refused
     call check(egg_shape_metrics(s, m) == EGG_EINVAL, 'edited shape refused')
   end subroutine test_metrics
+
+  ! A row of 6 eggs of 2 shared shapes, each just touching the next: the
+  ! broad phase, the batch contacts (= one query per pair), a buffer too small.
+  subroutine test_scene()
+    integer, parameter :: n = 6
+    type(egg_shape) :: shapes(2)
+    type(egg_pose) :: poses(n)
+    integer(c_int) :: shape_of(n), which(8), count, st, k, i, j
+    type(egg_pair) :: pairs(8), none(1)
+    type(egg_contact) :: contacts(8), one
+    type(egg_batch_stats) :: stats
+    type(egg_options) :: o
+    call check(egg_shape_init(shapes(1), 1d0, 0.6d0, 0.5d0) == EGG_OK, 'scene shape 1')
+    call check(egg_shape_init(shapes(2), 0.8d0, 0.8d0, 0d0) == EGG_OK, 'scene shape 2')
+    do k = 1, n
+      shape_of(k) = mod(k, 2)  ! 0-based shape indices
+      poses(k) = egg_pose(1.5d0 * k, 0.1d0 * k, 0.3d0 * k)
+    end do
+    st = egg_broad_phase(n, shapes, 2, shape_of, poses, 0d0, none, 0, count)
+    call check(st == EGG_ERANGE .and. count > 0 .and. count <= 8, 'broad phase: the count first')
+    st = egg_broad_phase(n, shapes, 2, shape_of, poses, 0d0, pairs, 8, count)
+    call check(st == EGG_OK, 'broad phase')
+    do k = 1, count
+      call check(pairs(k)%i < pairs(k)%j .and. pairs(k)%i >= 0 .and. pairs(k)%j < n, 'broad phase: 0-based pairs')
+    end do
+    st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_CONTACT, threads=1, &
+                            which=which, contacts=contacts, capacity=8, count=k, stats=stats)
+    call check(st == EGG_OK .and. k > 0 .and. stats%touching == k .and. stats%pairs == count, 'batch contacts')
+    do j = 1, k
+      i = which(j) + 1
+      st = egg_contact_query(shapes(shape_of(pairs(i)%i + 1) + 1), poses(pairs(i)%i + 1), &
+                             shapes(shape_of(pairs(i)%j + 1) + 1), poses(pairs(i)%j + 1), out=one)
+      call check(one%touching == 1 .and. one%overlap == contacts(j)%overlap .and. &
+                 all(one%normal == contacts(j)%normal), 'batch contact = pair query')
+    end do
+    call egg_options_default(o)
+    st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_TOUCHING, o, 2, &
+                            contacts=contacts, capacity=1, count=i)
+    call check(st == EGG_ERANGE .and. i == k, 'batch: buffer too small, count needed')
+    st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, 9, threads=1, capacity=0, count=i)
+    call check(st == EGG_EINVAL, 'batch: bad level refused')
+  end subroutine test_scene
 
   subroutine test_pairs()
     type(egg_shape) :: e, far_shape

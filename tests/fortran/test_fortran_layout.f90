@@ -17,6 +17,8 @@ program test_fortran_layout
   type(egg_options), target :: o
   type(egg_metrics), target :: m
   type(egg_contact), target :: c
+  type(egg_pair), target :: pr
+  type(egg_batch_stats), target :: bs
   integer(c_int) :: cside(64), fside(64)
   integer :: n, nc, i, bad
 
@@ -47,6 +49,12 @@ program test_fortran_layout
   call put(off(c_loc(c%point), c_loc(c))); call put(off(c_loc(c%normal), c_loc(c)))
   call put(off(c_loc(c%p1), c_loc(c))); call put(off(c_loc(c%p2), c_loc(c)))
   call put(off(c_loc(c%reserved), c_loc(c)))
+  call put(int(c_sizeof(pr)))
+  call put(off(c_loc(pr%i), c_loc(pr))); call put(off(c_loc(pr%j), c_loc(pr)))
+  call put(int(c_sizeof(bs)))
+  call put(off(c_loc(bs%pairs), c_loc(bs))); call put(off(c_loc(bs%rejected), c_loc(bs)))
+  call put(off(c_loc(bs%touching), c_loc(bs))); call put(off(c_loc(bs%iterations), c_loc(bs)))
+  call put(off(c_loc(bs%reserved), c_loc(bs)))
 
   nc = egg_test_c_layout(cside, 64)
   bad = 0
