@@ -11,6 +11,10 @@
  * as a ratio to the egg full query (Newton, default options) of the same
  * shape and regime.  For repeatable figures, count instructions instead:
  *   valgrind --tool=callgrind --toggle-collect=egg_contact_query egg_bench --quick
+ *
+ * Scenes: polydisperse packed scenes of N = 1e3, 1e4, 1e5 eggs (K <= 0.9,
+ * a/b <= 3): the broad phase, then the contacts of its pairs one at a time
+ * and by egg_batch_contacts (one thread, all cores), and the whole step.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +23,9 @@
 
 #include "eggcontact.h"
 #include "pairs.h"
+#include "scene.h"
+
+#include <unistd.h>
 
 #define MAX_PAIRS 2000
 #define REPS 7
@@ -130,8 +137,114 @@ __attribute__((noinline)) int measured_wall(const workload *w, int i, const doub
     return egg_wall_query(&w->s, &w->q1[i], o, n, NULL, c);
 }
 
+/* A packed scene and its candidate pairs (the broad phase's). */
+static egg_pair *scene_pairs(test_scene *sc, int n, int *np) {
+    egg_pair *p;
+    scene_make(sc, n, 8, 4242 + n, 0.9, 3.0, 0.7, 0.0);
+    egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, 0.0, NULL, 0, np);
+    p = (egg_pair *)malloc((size_t)*np * sizeof *p);
+    egg_broad_phase(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, 0.0, p, *np, np);
+    return p;
+}
+
+int measured_batch(const test_scene *sc, const egg_pair *p, int np, egg_contact *c, int *count);
+__attribute__((noinline)) int measured_batch(const test_scene *sc, const egg_pair *p, int np, egg_contact *c,
+                                             int *count) {
+    return egg_batch_contacts(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, p, np, EGG_LEVEL_CONTACT,
+                              NULL, 1, NULL, c, np, count, NULL);
+}
+
+int measured_scene_one(const test_scene *sc, const egg_pair *p, egg_contact *c);
+__attribute__((noinline)) int measured_scene_one(const test_scene *sc, const egg_pair *p, egg_contact *c) {
+    return egg_contact_query(&sc->shapes[sc->shape_of[p->i]], &sc->poses[p->i], &sc->shapes[sc->shape_of[p->j]],
+                             &sc->poses[p->j], NULL, c);
+}
+
+/* The same scene pairs one at a time (CALL "scene_one") or in one batch
+   call ("scene_batch"): instructions per pair. */
+static int count_scene(const char *call) {
+    test_scene sc;
+    int np, i, count;
+    egg_pair *p = scene_pairs(&sc, 2000, &np);
+    egg_contact *c = (egg_contact *)malloc((size_t)np * sizeof *c);
+    double acc = 0;
+    if (strcmp(call, "scene_batch") == 0) {
+        measured_batch(&sc, p, np, c, &count);
+        for (i = 0; i < count; ++i) acc += c[i].overlap;
+    } else {
+        for (i = 0; i < np; ++i) {
+            measured_scene_one(&sc, &p[i], &c[0]);
+            acc += c[0].overlap;
+        }
+    }
+    sink = acc;
+    printf("%d\n", np);
+    free(c);
+    free(p);
+    scene_free(&sc);
+    return 0;
+}
+
+static double median(double *t, int n) {
+    qsort(t, (size_t)n, sizeof t[0], cmp_double);
+    return t[n / 2];
+}
+
+/* The scene rows: broad phase, one at a time, batch, whole step. */
+static void scene_rows(int quick) {
+    static const int sizes[] = {1000, 10000, 100000};
+    const int nsizes = quick ? 1 : 3;
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    int k;
+    printf("\nscenes (packed, polydisperse, K <= 0.9, a/b <= 3; median of %d runs):\n", REPS);
+    printf("%8s %8s %9s | %10s %10s %10s %7s | %12s %12s\n", "eggs", "pairs", "broad ns", "one ns/pr",
+           "batch ns/pr", "all-core", "b/one", "step pr/s x1", "pr/s all");
+    for (k = 0; k < nsizes; ++k) {
+        test_scene sc;
+        int np, count, rep, i;
+        egg_pair *p = scene_pairs(&sc, sizes[k], &np);
+        egg_contact *c = (egg_contact *)malloc((size_t)np * sizeof *c);
+        double tb[REPS], t1[REPS], tbat[REPS], tall[REPS], acc = 0;
+        for (rep = 0; rep < REPS; ++rep) {
+            double t0 = now_ns();
+            egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.0, p, np, &count);
+            tb[rep] = now_ns() - t0;
+            t0 = now_ns();
+            for (i = 0; i < np; ++i) {
+                egg_contact one;
+                egg_contact_query(&sc.shapes[sc.shape_of[p[i].i]], &sc.poses[p[i].i], &sc.shapes[sc.shape_of[p[i].j]],
+                                  &sc.poses[p[i].j], NULL, &one);
+                acc += one.overlap;
+            }
+            t1[rep] = now_ns() - t0;
+            t0 = now_ns();
+            egg_batch_contacts(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, p, np, EGG_LEVEL_CONTACT, NULL, 1,
+                               NULL, c, np, &count, NULL);
+            tbat[rep] = now_ns() - t0;
+            t0 = now_ns();
+            egg_batch_contacts(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, p, np, EGG_LEVEL_CONTACT, NULL, 0,
+                               NULL, c, np, &count, NULL);
+            tall[rep] = now_ns() - t0;
+            acc += count;
+        }
+        sink = acc;
+        {
+            const double b = median(tb, REPS), one = median(t1, REPS), bat = median(tbat, REPS);
+            const double all = median(tall, REPS);
+            printf("%8d %8d %9.1f | %10.1f %10.1f %10.1f %7.2f | %12.3g %12.3g\n", sc.n, np, b / sc.n, one / np,
+                   bat / np, all / np, bat / one, np / ((b + bat) * 1e-9), np / ((b + all) * 1e-9));
+        }
+        free(c);
+        free(p);
+        scene_free(&sc);
+    }
+    printf("(broad ns: per egg; ns/pr: per candidate pair; all-core: %ld threads; b/one: batch / one at a time;\n"
+           " step: broad phase + batch contacts, candidate pairs per second)\n", cores);
+}
+
 /* One pass of one call over the pairs: what callgrind counts. */
 static int count_mode(const char *call, int shape, int regime) {
+    if (strncmp(call, "scene", 5) == 0) return count_scene(call);
     static workload w;
     const double origin[2] = {0.0, -0.5}, normal[2] = {0.0, 1.0};
     double acc = 0;
@@ -191,5 +304,6 @@ int main(int argc, char **argv) {
         tw = time_call(&w, CALL_WALL, &newton, &it);
         printf("  %.1f ns per query, %.2f iterations\n", tw, it);
     }
+    scene_rows(quick);
     return 0;
 }
