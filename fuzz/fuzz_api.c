@@ -81,6 +81,30 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     check_contact(st, &c);
     if (st != EGG_EINVAL && c.touching && pre == 0) abort(); /* a pre-check false negative */
     if ((st1 != EGG_OK || st2 != EGG_OK) && st != EGG_EINVAL) abort();
+    {   /* the same pair as a scene of two: the broad phase and the batch agree with it */
+        const egg_shape shapes[2] = {s1, s2};
+        const egg_pose poses[2] = {q1, q2};
+        const int shape_of[2] = {0, 1};
+        egg_pair pairs[2];
+        egg_contact bc[2];
+        int which[2], np = -1, nc = -1, bst;
+        const int level = (in.flags & 2) ? EGG_LEVEL_TOUCHING : EGG_LEVEL_CONTACT;
+        const int pst = egg_broad_phase(2, shapes, 2, shape_of, poses, 0.0, pairs, 2, &np);
+        if ((st == EGG_EINVAL) != (pst == EGG_EINVAL) && o == NULL) abort();
+        if (pst == EGG_OK && (np < 0 || np > 1 || (np == 1 && pre == 0))) abort();
+        pairs[0].i = 0;
+        pairs[0].j = 1;
+        bst = egg_batch_contacts(2, shapes, 2, shape_of, poses, pairs, 1, level, o, 1 + (in.flags >> 7), which,
+                                 bc, 2, &nc, NULL);
+        if (bst != EGG_EINVAL) {
+            if (nc < 0 || nc > 1 || (nc == 1 && which[0] != 0)) abort();
+            if (level == EGG_LEVEL_CONTACT && st != EGG_EINVAL) {
+                if (nc != c.touching || (nc == 1 && (bc[0].overlap != c.overlap || bc[0].normal[0] != c.normal[0])))
+                    abort(); /* the batch is the pair query, bit for bit */
+                if (nc == 1) check_contact(bst, &bc[0]);
+            }
+        }
+    }
     st = egg_wall_query(&s1, &q1, in.wall, in.wall + 2, o, &c);
     check_contact(st, &c);
     if (egg_strerror(st) == NULL || egg_strerror((int)in.max_iter) == NULL) abort();
