@@ -41,7 +41,7 @@ endif()
 option(EGG_WITH_FORTRAN "Build the Fortran module eggcontact into the library" ${EGG_HAVE_FORTRAN})
 set(EGG_MODULE_DIR ${CMAKE_BINARY_DIR}/fortran)
 
-set(EGG_SOURCES src/api.cpp src/batch.cpp src/broad_phase.cpp src/geometry.cpp src/gsl_solver.cpp src/query.cpp)
+set(EGG_SOURCES src/api.cpp src/batch.cpp src/broad_phase.cpp src/geometry.cpp src/gsl_solver.cpp src/penetration.cpp src/query.cpp)
 if(EGG_WITH_FORTRAN)
   list(APPEND EGG_SOURCES fortran/eggcontact.f90)
 endif()

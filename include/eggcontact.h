@@ -144,6 +144,17 @@ EGG_API int egg_contact_query(const egg_shape *s1, const egg_pose *q1,
                               const egg_shape *s2, const egg_pose *q2,
                               const egg_options *opt, egg_contact *out);
 
+/* The true contact geometry (beyond the paper): for touching eggs, the
+   minimum translation distance -- the shortest distance egg 2 must move,
+   without rotating, to stop overlapping egg 1 -- as overlap; its direction
+   (the common normal, from egg 1 towards egg 2) as normal; p1, p2 the
+   support points of egg 1 along normal and of egg 2 against it, where the
+   two surface normals are opposite; point their midpoint.  opt may be NULL
+   (defaults); opt->tol is then the tolerance on the normal's angle (rad). */
+EGG_API int egg_penetration_query(const egg_shape *s1, const egg_pose *q1,
+                                  const egg_shape *s2, const egg_pose *q2,
+                                  const egg_options *opt, egg_contact *out);
+
 /* Egg against the half-plane through origin with outward unit normal
    `normal` (pointing out of the solid into free space). */
 EGG_API int egg_wall_query(const egg_shape *s, const egg_pose *q,

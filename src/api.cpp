@@ -114,6 +114,15 @@ int egg_contact_query(const egg_shape *s1, const egg_pose *q1, const egg_shape *
     return egg::pair_query(*s1, *q1, *s2, *q2, set, egg::Level::kContact, out);
 }
 
+int egg_penetration_query(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+                          const egg_options *opt, egg_contact *out) {
+    egg::Settings set;
+    if (!out || !egg::shape_valid(s1) || !egg::shape_valid(s2) || !finite_pose(q1) || !finite_pose(q2) ||
+        !read_options(opt, &set))
+        return fail(out, EGG_EINVAL);
+    return egg::penetration_query(*s1, *q1, *s2, *q2, set, out);
+}
+
 int egg_wall_query(const egg_shape *s, const egg_pose *q, const double origin[2], const double normal[2],
                    const egg_options *opt, egg_contact *out) {
     egg::Settings set;

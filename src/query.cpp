@@ -6,6 +6,7 @@
 
 #include "gsl_solver.hpp"
 #include "newton.hpp"
+#include "support.hpp"
 #include "sincos.hpp"
 
 #include <cmath>
@@ -265,12 +266,6 @@ double gsl_pair_slope(const void *p, double t) {
 
 // Grid fine enough that no two minima of the potential share a cell: finer
 // for elongated eggs and for very different sizes.
-// Newton's last step below tol leaves an error of about tol^2; Brent's
-// bracket below tol leaves about tol.  Comparable accuracy from both (so that
-// EGG_SOLVER_CHECKED compares like with like) needs Brent's bracket at tol^2,
-// floored at 1e-12 rad (points to 1e-12 of the size, far inside the stated
-// accuracy; tighter brackets stall on rounding near a kink).
-inline double gsl_tolerance(const Settings &set) { return max2(set.tol * set.tol, 1e-12); }
 
 int gsl_samples(const egg_shape &A, const egg_shape &B) {
     const double size = A.rbound > B.rbound ? A.rbound / B.rbound : B.rbound / A.rbound;
@@ -298,11 +293,6 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
 }
 
 
-void to_global(const egg_shape &s, const egg_pose &q, double c, double sn, double x, double y, double g[2]) {
-    x -= s.xc;
-    g[0] = q.x + c * x - sn * y;
-    g[1] = q.y + sn * x + c * y;
-}
 
 // Either solver, on a given frame.
 GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T, Level level, const Settings &set,
@@ -442,46 +432,6 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 // ---- egg against a wall ----
 
 namespace {
-
-// Height above the wall line, n . (p - o), along the egg's boundary: a linear
-// function of the local point p, v = the wall normal in the egg's frame.
-template <bool IsEgg>
-struct WallHeight {
-    const egg_shape &S;
-    double vx, vy, w0;
-    PotentialAlong operator()(double c, double s) const {
-        const CurvePoint p = curve_point<IsEgg>(S, c, s);
-        return PotentialAlong{w0 + vx * p.x + vy * p.y, vx * p.dx + vy * p.dy, vx * p.ddx + vy * p.ddy,
-                              p.x, p.y, p.dx, p.dy};
-    }
-    void point(double c, double s, double *X, double *Y) const {
-        const CurvePoint p = curve_point<IsEgg>(S, c, s);
-        *X = p.x;
-        *Y = p.y;
-    }
-    template <class P>
-    bool suspicious(const P &) const { return false; }
-    double blunt_face_width() const { return 0.0; }
-};
-
-struct GslWallCtx {
-    const egg_shape *S;
-    double vx, vy, w0;
-};
-
-double gsl_wall_value(const void *p, double t, double *X, double *Y) {
-    const GslWallCtx &q = *static_cast<const GslWallCtx *>(p);
-    const CurvePoint cp = curve_point(*q.S, std::cos(t), std::sin(t));
-    *X = cp.x;
-    *Y = cp.y;
-    return q.w0 + q.vx * cp.x + q.vy * cp.y;
-}
-
-double gsl_wall_slope(const void *p, double t) {
-    const GslWallCtx &q = *static_cast<const GslWallCtx *>(p);
-    const CurvePoint cp = curve_point(*q.S, std::cos(t), std::sin(t));
-    return q.vx * cp.dx + q.vy * cp.dy;
-}
 
 template <bool IsEgg>
 Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const Settings &set) {

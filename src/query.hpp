@@ -41,10 +41,23 @@ enum class Level {
     kContact,   // particular points, overlap, point, normal
 };
 
+// The GSL path's Brent tolerance for a setting.
+// Newton's last step below tol leaves an error of about tol^2; Brent's
+// bracket below tol leaves about tol.  Comparable accuracy from both (so that
+// EGG_SOLVER_CHECKED compares like with like) needs Brent's bracket at tol^2,
+// floored at 1e-12 rad (points to 1e-12 of the size, far inside the stated
+// accuracy; tighter brackets stall on rounding near a kink).
+inline double gsl_tolerance(const Settings &set) { return max2(set.tol * set.tol, 1e-12); }
+
 // Status EGG_OK, EGG_ENOCONV or EGG_EMISMATCH; out fully written for
 // kContact, only touching, status and iterations for kTouching.
 int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                const Settings &set, Level level, egg_contact *out);
+
+// The true depth (minimum translation distance) and common normal
+// (penetration.cpp); status as pair_query.
+int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                      const Settings &set, egg_contact *out);
 
 // origin and normal finite, normal non-zero (normalised here).
 int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
@@ -81,6 +94,13 @@ inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
     if (s1.kind == EGG_KIND_CIRCLE) return true;
     if (std::fabs(T.r10) > eps) return false;
     return T.r00 > 0.0 || s1.kind == EGG_KIND_ELLIPSE;
+}
+
+// A point of s's local frame, in global coordinates (pose angle's cos c, sin sn).
+inline void to_global(const egg_shape &s, const egg_pose &q, double c, double sn, double x, double y, double g[2]) {
+    x -= s.xc;
+    g[0] = q.x + c * x - sn * y;
+    g[1] = q.y + sn * x + c * y;
 }
 
 // What a pair query computes from the poses before solving.

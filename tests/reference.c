@@ -234,3 +234,73 @@ long double ref_wall(const ref_egg *e, const double o[2], const double n[2], lon
     }
     return best;
 }
+
+/* Support of e along the global unit direction (nx, ny): the largest
+   n . (p - c) over the boundary, c the mass centre; the point p - c (global
+   axes).  48 samples, then golden section around the best (unimodal on a
+   convex curve). */
+static long double ref_support(const ref_egg *e, long double nx, long double ny, long double p[2]) {
+    const long double ux = e->cth * nx + e->sth * ny, uy = -e->sth * nx + e->cth * ny;
+    const long double h = 2.0L * REF_PI / 48, g = 0.38196601125010515180L;
+    long double best = -INFINITY, tb = 0, lo, hi, t1, t2, v1, v2, x, y;
+    int i;
+#define REF_V(t, v) do { ref_local_point(e, (t), &x, &y); (v) = ux * (x - e->xc) + uy * y; } while (0)
+    for (i = 0; i < 48; ++i) {
+        long double v;
+        REF_V(i * h, v);
+        if (v > best) { best = v; tb = i * h; }
+    }
+    lo = tb - h;
+    hi = tb + h;
+    t1 = lo + g * (hi - lo);
+    t2 = hi - g * (hi - lo);
+    REF_V(t1, v1);
+    REF_V(t2, v2);
+    for (i = 0; i < 90; ++i) {
+        if (v1 > v2) { hi = t2; t2 = t1; v2 = v1; t1 = lo + g * (hi - lo); REF_V(t1, v1); }
+        else { lo = t1; t1 = t2; v1 = v2; t2 = hi - g * (hi - lo); REF_V(t2, v2); }
+    }
+    REF_V(0.5L * (lo + hi), best);
+#undef REF_V
+    x -= e->xc;
+    p[0] = e->cth * x - e->sth * y;
+    p[1] = e->sth * x + e->cth * y;
+    return best;
+}
+
+/* s(phi) = h1(n) + h2(-n) - n . (c2 - c1) */
+static long double ref_sep(const ref_egg *e1, const ref_egg *e2, long double phi, long double p1[2],
+                           long double p2[2]) {
+    const long double nx = cosl(phi), ny = sinl(phi);
+    return ref_support(e1, nx, ny, p1) + ref_support(e2, -nx, -ny, p2) - nx * (e2->x - e1->x) -
+           ny * (e2->y - e1->y);
+}
+
+long double ref_mtd(const ref_egg *e1, const ref_egg *e2, long double n[2], long double p1[2], long double p2[2]) {
+    const int grid = 512;
+    const long double h = 2.0L * REF_PI / grid, g = 0.38196601125010515180L;
+    long double best = INFINITY, pb = 0, lo, hi, a1, a2, v1, v2, q1[2], q2[2], s;
+    int i;
+    for (i = 0; i < grid; ++i) {
+        long double v = ref_sep(e1, e2, i * h, q1, q2);
+        if (v < best) { best = v; pb = i * h; }
+    }
+    lo = pb - h;
+    hi = pb + h;
+    a1 = lo + g * (hi - lo);
+    a2 = hi - g * (hi - lo);
+    v1 = ref_sep(e1, e2, a1, q1, q2);
+    v2 = ref_sep(e1, e2, a2, q1, q2);
+    for (i = 0; i < 90; ++i) {
+        if (v1 < v2) { hi = a2; a2 = a1; v2 = v1; a1 = lo + g * (hi - lo); v1 = ref_sep(e1, e2, a1, q1, q2); }
+        else { lo = a1; a1 = a2; v1 = v2; a2 = hi - g * (hi - lo); v2 = ref_sep(e1, e2, a2, q1, q2); }
+    }
+    s = ref_sep(e1, e2, 0.5L * (lo + hi), q1, q2);
+    n[0] = cosl(0.5L * (lo + hi));
+    n[1] = sinl(0.5L * (lo + hi));
+    p1[0] = e1->x + q1[0];
+    p1[1] = e1->y + q1[1];
+    p2[0] = e2->x + q2[0];
+    p2[1] = e2->y + q2[1];
+    return s;
+}

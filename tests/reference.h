@@ -30,4 +30,9 @@ void ref_gp(const ref_egg *e1, const ref_egg *e2, ref_contact *out);
 /* Egg against the half-plane {n . (p - o) < 0}: least n . (p - o) over the boundary. */
 long double ref_wall(const ref_egg *e, const double o[2], const double n[2], long double p1[2]);
 
+/* Minimum translation distance (CONTRACT.md "Penetration"): the least
+   s(n) = h1(n) + h2(-n) - n . (c2 - c1) over 512 directions, refined by
+   golden section; n, and the support points (global). Positive iff touching. */
+long double ref_mtd(const ref_egg *e1, const ref_egg *e2, long double n[2], long double p1[2], long double p2[2]);
+
 #endif
