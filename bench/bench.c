@@ -2,7 +2,7 @@
  *
  *   egg_bench [--quick]
  *   egg_bench --count CALL SHAPE REGIME   (one pass of one call, for callgrind;
- *        CALL: precheck touching contact wall, SHAPE: 0-3, REGIME: 0-3 as below;
+ *        CALL: precheck touching contact penetration wall, SHAPE: 0-3, REGIME: 0-3 as below;
  *        bench/count-instructions runs it under valgrind)
  *
  * Fixed-seed pairs of one shape each (circle, ellipse a/b = 2, eggs) in the
@@ -71,7 +71,7 @@ static void make_workload(workload *w, double a, double b, double K, int regime,
     }
 }
 
-enum { CALL_PRECHECK, CALL_TOUCHING, CALL_CONTACT, CALL_WALL };
+enum { CALL_PRECHECK, CALL_TOUCHING, CALL_CONTACT, CALL_WALL, CALL_PENETRATION };
 
 static volatile double sink; /* results are consumed: the work cannot be dropped */
 
@@ -91,6 +91,11 @@ static double time_call(const workload *w, int call, const egg_options *opt, dou
             case CALL_TOUCHING: egg_touching(&w->s, &w->q1[i], &w->s, &w->q2[i], opt, &touching); acc += touching; break;
             case CALL_CONTACT:
                 egg_contact_query(&w->s, &w->q1[i], &w->s, &w->q2[i], opt, &c);
+                acc += c.overlap;
+                it += c.iterations;
+                break;
+            case CALL_PENETRATION:
+                egg_penetration_query(&w->s, &w->q1[i], &w->s, &w->q2[i], opt, &c);
                 acc += c.overlap;
                 it += c.iterations;
                 break;
@@ -123,6 +128,10 @@ int measured_precheck(const workload *w, int i);
 int measured_touching(const workload *w, int i, int *t);
 int measured_contact(const workload *w, int i, egg_contact *c);
 int measured_wall(const workload *w, int i, const double o[2], const double n[2], egg_contact *c);
+int measured_penetration(const workload *w, int i, egg_contact *c);
+__attribute__((noinline)) int measured_penetration(const workload *w, int i, egg_contact *c) {
+    return egg_penetration_query(&w->s, &w->q1[i], &w->s, &w->q2[i], NULL, c);
+}
 __attribute__((noinline)) int measured_precheck(const workload *w, int i) {
     return egg_precheck(&w->s, &w->q1[i], &w->s, &w->q2[i]);
 }
@@ -256,6 +265,7 @@ static int count_mode(const char *call, int shape, int regime) {
         if (strcmp(call, "precheck") == 0) acc += measured_precheck(&w, i);
         else if (strcmp(call, "touching") == 0) { measured_touching(&w, i, &t); acc += t; }
         else if (strcmp(call, "contact") == 0) { measured_contact(&w, i, &c); acc += c.overlap; }
+        else if (strcmp(call, "penetration") == 0) { measured_penetration(&w, i, &c); acc += c.overlap; }
         else { measured_wall(&w, i, origin, normal, &c); acc += c.overlap; }
     }
     sink = acc;
@@ -282,19 +292,20 @@ int main(int argc, char **argv) {
            quick ? " (quick)" : "", n, REPS);
     printf("(ratios: to the full Newton query of the same row; times on a shared machine are noisy,\n"
            " callgrind instruction counts are the repeatable measure)\n\n");
-    printf("%-17s %-10s %9s %9s %9s %9s %9s %9s %8s %8s\n", "shape", "regime", "precheck", "touching", "contact",
-           "iters", "GSL", "checked", "touch/c", "GSL/c");
+    printf("%-17s %-10s %9s %9s %9s %9s %9s %9s %9s %8s %8s %8s\n", "shape", "regime", "precheck", "touching",
+           "contact", "iters", "GSL", "checked", "depth", "touch/c", "GSL/c", "depth/c");
     for (s = 0; s < sizeof shapes / sizeof shapes[0]; ++s) {
         for (reg = 0; reg < 4; ++reg) {
-            double tp, tt, tc, tg, tk, it;
+            double tp, tt, tc, tg, tk, tm, it;
             make_workload(&w, shapes[s].a, shapes[s].b, shapes[s].K, reg, n, 1000 + s * 10 + reg);
             tp = time_call(&w, CALL_PRECHECK, NULL, NULL);
             tt = time_call(&w, CALL_TOUCHING, &newton, NULL);
             tc = time_call(&w, CALL_CONTACT, &newton, &it);
             tg = time_call(&w, CALL_CONTACT, &gsl, NULL);
             tk = time_call(&w, CALL_CONTACT, &checked, NULL);
-            printf("%-17s %-10s %9.1f %9.1f %9.1f %9.2f %9.1f %9.1f %8.2f %8.1f\n", shapes[s].name, regimes[reg], tp,
-                   tt, tc, it, tg, tk, tt / tc, tg / tc);
+            tm = time_call(&w, CALL_PENETRATION, &newton, NULL);
+            printf("%-17s %-10s %9.1f %9.1f %9.1f %9.2f %9.1f %9.1f %9.1f %8.2f %8.1f %8.2f\n", shapes[s].name,
+                   regimes[reg], tp, tt, tc, it, tg, tk, tm, tt / tc, tg / tc, tm / tc);
         }
     }
     printf("\nwall query (egg a/b=2 K=0.6 resting on y = -0.5):\n");

@@ -24,8 +24,6 @@
 namespace egg {
 namespace {
 
-constexpr int kUniform = 16;  // uniformly spaced directions sampled
-constexpr double kSampleTol = 1e-3;  // support points of the samples: to pick a valley, no more
 
 // The ellipse's support point along (ux, uy): a start for the egg's.
 inline void support_start(const egg_shape &S, double ux, double uy, double *c, double *s) {
@@ -79,7 +77,7 @@ struct Separation {
     bool suspicious(const P &) const { return false; }
 };
 
-// A sampled direction: n, its (loose) separation, its support starts.
+// A sampled direction: n, its (approximate) separation, its support starts.
 struct Sample {
     double nc, ns, g;
     double c1, sn1, c2, sn2;
@@ -92,53 +90,68 @@ struct MtdResult {
     bool converged;
 };
 
-MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set) {
-    Separation sep{s1, s2, T, kSampleTol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
-    Sample samples[kUniform + 9];
-    int n = 0;
-    auto sample = [&](double nc, double ns) {
-        Sample &m = samples[n++];
-        m.nc = nc;
-        m.ns = ns;
-        support_start(s1, T.r00 * nc + T.r10 * ns, T.r01 * nc + T.r11 * ns, &sep.w1.c, &sep.w1.s);
-        support_start(s2, -nc, -ns, &sep.w2.c, &sep.w2.s);
-        m.g = sep(nc, ns).g;
-        m.c1 = sep.w1.c;
-        m.sn1 = sep.w1.s;
-        m.c2 = sep.w2.c;
-        m.sn2 = sep.w2.s;
-    };
-    {
-        const double h = 6.28318530717958647692 / kUniform, ch = std::cos(h), sh = std::sin(h);
-        double c = 1.0, s = 0.0;
-        for (int k = 0; k < kUniform; ++k) {
-            sample(c, s);
-            const double t = c * ch - s * sh;
-            s = s * ch + c * sh;
-            c = t;
+constexpr int kRim = 8;  // boundary samples per egg (a multiple of 4: tips, flanks, blunt end)
+
+// kRim boundary points of an egg, in egg 2's frame (map T from the egg's
+// own), with their outward unit normals, spread evenly in normal angle (the
+// ellipse's support points of evenly spaced directions: the tips, the
+// flanks and the blunt end among them, where the curvature radius is
+// largest or smallest).
+struct Rim {
+    double x[kRim], y[kRim], nx[kRim], ny[kRim], c[kRim], s[kRim];
+    double rho_max;  // the largest radius of curvature, about (the samples' times 1.25)
+    Rim(const egg_shape &S, const Frame &T) {
+        rho_max = 0.0;
+        const double h = 6.28318530717958647692 / kRim, ch = std::cos(h), sh = std::sin(h);
+        double uc = 1.0, us = 0.0;
+        for (int k = 0; k < kRim; ++k) {
+            unit(S.a * uc, S.b * us, &c[k], &s[k]);
+            const CurvePoint p = curve_point(S, c[k], s[k]);
+            double mx, my;
+            unit(p.dy, -p.dx, &mx, &my);  // outward: the boundary runs counter-clockwise
+            const double v2 = p.dx * p.dx + p.dy * p.dy;
+            rho_max = max2(rho_max, 1.25 * v2 * std::sqrt(v2) / std::fabs(p.dx * p.ddy - p.dy * p.ddx));
+            T.apply(p.x, p.y, &x[k], &y[k]);
+            nx[k] = T.r00 * mx + T.r01 * my;
+            ny[k] = T.r10 * mx + T.r11 * my;
+            const double t = uc * ch - us * sh;
+            us = us * ch + uc * sh;
+            uc = t;
         }
     }
-    // the eggs' axes and their normals (the flat faces' normals as K -> 1),
-    // and the line of centres
-    sample(T.r00, T.r10);
-    sample(-T.r00, -T.r10);
-    sample(-T.r10, T.r00);
-    sample(T.r10, -T.r00);
-    sample(1.0, 0.0);
-    sample(-1.0, 0.0);
-    sample(0.0, 1.0);
-    sample(0.0, -1.0);
-    {
-        double c1x, c1y, c, s;
-        T.apply(s1.xc, 0.0, &c1x, &c1y);
-        unit(s2.xc - c1x, -c1y, &c, &s);
-        sample(c, s);
+    // the sample least far along (dx, dy): this egg's approximate support point against it
+    int lowest(double dx, double dy) const {
+        int best = 0;
+        double v = dx * x[0] + dy * y[0];
+        for (int k = 1; k < kRim; ++k) {
+            const double w = dx * x[k] + dy * y[k];
+            if (w < v) {
+                v = w;
+                best = k;
+            }
+        }
+        return best;
     }
-    // the lowest sample, and the lowest of the uniform ones in another valley
+};
+
+MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set) {
+    Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
+    // Directions to start from: each boundary sample's normal, n for egg 1's
+    // (its support point is the sample), -n for egg 2's, with the other egg's
+    // support point approximated by its best sample.
+    const Frame I{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
+    const Rim r1(s1, T), r2(s2, I);
+    Sample samples[2 * kRim];
+    int n = 0;
+    auto add = [&](double nc, double ns, int k, int j) {
+        samples[n++] = Sample{nc, ns, nc * (r1.x[k] - r2.x[j]) + ns * (r1.y[k] - r2.y[j]), r1.c[k], r1.s[k], r2.c[j],
+                              r2.s[j]};
+    };
+    for (int k = 0; k < kRim; ++k) add(r1.nx[k], r1.ny[k], k, r2.lowest(r1.nx[k], r1.ny[k]));
+    for (int j = 0; j < kRim; ++j) add(-r2.nx[j], -r2.ny[j], r1.lowest(r2.nx[j], r2.ny[j]), j);
     int best = 0;
     for (int k = 1; k < n; ++k)
         if (samples[k].g < samples[best].g) best = k;
-    sep.tol = set.tol;
     MtdResult r{};
     r.depth = HUGE_VAL;
     auto descend = [&](const Sample &m) {
@@ -158,22 +171,38 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
         }
     };
     descend(samples[best]);
-    // Another valley: a uniform sample below both its neighbours, other than
-    // the one descended from, and below the minimum found plus the spread
-    // of the samples near it (a valley the sampling may have underrated).
-    int other = -1;
-    for (int k = 0; k < kUniform; ++k) {
-        const double g = samples[k].g;
-        if (!(g <= samples[(k + 1) % kUniform].g && g <= samples[(k + kUniform - 1) % kUniform].g)) continue;
-        const double dot = samples[k].nc * r.nc + samples[k].ns * r.ns;
-        if (dot > 0.9) continue;  // (the same valley)
-        if (other < 0 || g < samples[other].g) other = k;
+    // Another valley: the samples in angular order; among their local
+    // minima other than the one nearest the minimum found, the lowest is
+    // searched from too, unless it lies above that minimum by more than a
+    // valley's bottom can lie below a sample: half the largest curvature of s
+    // (rho1 + rho2 at most) times the square of the largest gap between
+    // sampled directions.  (A sample's s is never above the true one: its
+    // support points are boundary points, not the farthest ones.)
+    int order[2 * kRim];
+    double key[2 * kRim];
+    for (int k = 0; k < n; ++k) {
+        // a monotone stand-in for the angle in [0, 2 pi): no trigonometry
+        key[k] = samples[k].ns >= 0.0 ? 1.0 - samples[k].nc : 3.0 + samples[k].nc;
+        int i = k;
+        for (; i > 0 && key[order[i - 1]] > key[k]; --i) order[i] = order[i - 1];
+        order[i] = k;
     }
-    if (other >= 0) {
-        double spread = 0.0;
-        for (int k = 0; k < kUniform; ++k) spread = max2(spread, std::fabs(samples[k].g - samples[other].g));
-        if (samples[other].g < r.depth + 0.25 * spread) descend(samples[other]);
+    double gap2 = 0.0;  // the largest gap between neighbours, squared (an upper bound)
+    int near = -1, other = -1;
+    for (int i = 0; i < n; ++i) {
+        const Sample &m = samples[order[i]], &prev = samples[order[(i + n - 1) % n]],
+                     &next = samples[order[(i + 1) % n]];
+        gap2 = max2(gap2, 4.9348022005446793 * (1.0 - (m.nc * next.nc + m.ns * next.ns)));  // (pi^2 / 2)(1 - cos)
+        if (m.g > prev.g || m.g > next.g) continue;
+        const int k = order[i];
+        if (near < 0 || m.nc * r.nc + m.ns * r.ns > samples[near].nc * r.nc + samples[near].ns * r.ns) {
+            if (near >= 0 && (other < 0 || samples[near].g < samples[other].g)) other = near;
+            near = k;
+        } else if (other < 0 || m.g < samples[other].g) {
+            other = k;
+        }
     }
+    if (other >= 0 && samples[other].g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2) descend(samples[other]);
     r.evaluations = sep.evaluations;
     r.converged = r.converged && sep.converged;
     return r;
