@@ -33,6 +33,7 @@ egg_cmocka_test(test_wall)
 egg_cmocka_test(test_solvers GSL::gsl Threads::Threads)
 egg_cmocka_test(test_properties)
 egg_cmocka_test(test_batch)
+egg_cmocka_test(test_penetration)
 
 # The public header is plain C89 and also C++.
 add_library(test_header_c89 OBJECT header_c89.c)
