@@ -118,7 +118,7 @@ test: deps
 bench: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(CMAKE_BUILD) -j 2 --target egg_bench
-	$(CMAKE_BUILD)/bench/egg_bench
+	$(CMAKE_BUILD)/bench/egg_bench --out $(BUILD)
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer, and the
 # threaded test under ThreadSanitizer (CI runs both).  The packaging tests

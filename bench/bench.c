@@ -1,6 +1,6 @@
 /* egg_bench: cost per query of every public call, side by side in one run.
  *
- *   egg_bench [--quick]
+ *   egg_bench [--quick] [--out DIR]   (DIR: where the CSV and SVG files go)
  *   egg_bench --count CALL SHAPE REGIME   (one pass of one call, for callgrind;
  *        CALL: precheck touching contact penetration wall, SHAPE: 0-3, REGIME: 0-3 as below;
  *        bench/count-instructions runs it under valgrind)
@@ -251,6 +251,123 @@ static void scene_rows(int quick) {
            " step: broad phase + batch contacts, candidate pairs per second)\n", cores);
 }
 
+/* GP contact against the true depth over the shape grid: for each a/b and
+   K (both eggs the same shape), light and moderate overlaps, the ratio GP
+   overlap / depth and the angle between the GP normal and the common
+   normal; median and worst; as a table, a CSV and an SVG plot. */
+static const double grid_ab[] = {1.0, 1.5, 2.0, 3.0, 4.0, 10.0};
+static const double grid_K[] = {0.0, 0.3, 0.6, 0.9, 0.99};
+#define GRID_AB 6
+#define GRID_K 5
+
+typedef struct gp_cell {
+    double ratio_med, ratio_min, ratio_max, angle_med, angle_max;
+} gp_cell;
+
+static void svg_panel(FILE *f, double x0, double y0, double w, double h, const char *title, double ymin, double ymax,
+                      int logy, gp_cell cells[2][GRID_AB][GRID_K], int which) {
+    static const char *colours[GRID_AB] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"};
+    int a, k, reg;
+#define PX(i) (x0 + w * (i) / (GRID_K - 1.0))
+#define PY(v) (y0 + h - h * ((logy ? log10(v) : (v)) - (logy ? log10(ymin) : ymin)) / \
+               ((logy ? log10(ymax) : ymax) - (logy ? log10(ymin) : ymin)))
+    fprintf(f, "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" stroke=\"#888\"/>\n", x0, y0, w, h);
+    fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\">%s</text>\n", x0, y0 - 8, title);
+    for (k = 0; k < GRID_K; ++k)
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" text-anchor=\"middle\">K=%g</text>\n", PX(k),
+                y0 + h + 14, grid_K[k]);
+    for (k = 0; k < 5; ++k) {
+        const double v = logy ? ymin * pow(ymax / ymin, k / 4.0) : ymin + (ymax - ymin) * k / 4.0;
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" text-anchor=\"end\">%.3g</text>\n", x0 - 4, PY(v) + 3, v);
+    }
+    for (reg = 0; reg < 2; ++reg)
+        for (a = 0; a < GRID_AB; ++a) {
+            fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\"%s points=\"", colours[a],
+                    reg ? " stroke-dasharray=\"4 3\"" : "");
+            for (k = 0; k < GRID_K; ++k) {
+                double v = which == 0 ? cells[reg][a][k].ratio_med : cells[reg][a][k].angle_med;
+                v = v < ymin ? ymin : v > ymax ? ymax : v;
+                fprintf(f, "%.1f,%.1f ", PX(k), PY(v));
+            }
+            fprintf(f, "\"/>\n");
+        }
+    for (a = 0; a < GRID_AB; ++a)
+        fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"11\" fill=\"%s\">a/b=%g</text>\n", x0 + w + 8,
+                y0 + 14 + 15 * a, colours[a], grid_ab[a]);
+#undef PX
+#undef PY
+}
+
+static void gp_versus_depth(int per_cell, const char *out_dir) {
+    static gp_cell cells[2][GRID_AB][GRID_K];
+    double *ratio = (double *)malloc((size_t)per_cell * sizeof(double));
+    double *angle = (double *)malloc((size_t)per_cell * sizeof(double));
+    char path[1024];
+    FILE *csv, *svg;
+    int a, k, reg, i;
+    test_rng r = {99};
+    printf("\nGP contact against the true depth (egg_penetration_query), both eggs the same shape, %d pairs per cell:\n",
+           per_cell);
+    printf("  ratio = GP overlap |P1 - P2| / depth, angle = between the GP normal and the common normal (rad)\n");
+    printf("%8s %6s | %-36s | %-36s\n", "", "", "light overlap (1e-6..1e-2 b)", "moderate overlap (1e-2..0.2 b)");
+    printf("%8s %6s | %8s %8s %8s %9s | %8s %8s %8s %9s\n", "a/b", "K", "ratio", "max", "angle", "max", "ratio", "max",
+           "angle", "max");
+    snprintf(path, sizeof path, "%s/gp_vs_depth.csv", out_dir);
+    csv = fopen(path, "w");
+    if (csv) fprintf(csv, "a_over_b,K,regime,ratio_median,ratio_min,ratio_max,angle_median,angle_max\n");
+    for (a = 0; a < GRID_AB; ++a)
+        for (k = 0; k < GRID_K; ++k) {
+            for (reg = 0; reg < 2; ++reg) {
+                egg_shape sh;
+                gp_cell *cell = &cells[reg][a][k];
+                egg_shape_init(&sh, sqrt(grid_ab[a]), 1.0 / sqrt(grid_ab[a]), grid_K[k]);
+                for (i = 0; i < per_cell; ++i) {
+                    egg_pose q1 = {0.0, 0.0, 0.0}, q2 = {0.0, 0.0, 0.0};
+                    egg_contact gp, mtd;
+                    const double phi = rng_range(&r, 0.0, 6.283185307179586), b = sh.b;
+                    double d, delta;
+                    q1.theta = rng_range(&r, -3.2, 3.2);
+                    q2.theta = rng_range(&r, -3.2, 3.2);
+                    d = contact_distance(&sh, &q1, &sh, q2, cos(phi), sin(phi));
+                    delta = b * (reg == 0 ? pow(10.0, rng_range(&r, -6.0, -2.0)) : pow(10.0, rng_range(&r, -2.0, log10(0.2))));
+                    q2.x = (d - delta) * cos(phi);
+                    q2.y = (d - delta) * sin(phi);
+                    egg_contact_query(&sh, &q1, &sh, &q2, NULL, &gp);
+                    egg_penetration_query(&sh, &q1, &sh, &q2, NULL, &mtd);
+                    ratio[i] = mtd.overlap > 0.0 ? gp.overlap / mtd.overlap : 1.0;
+                    angle[i] = fabs(atan2(gp.normal[0] * mtd.normal[1] - gp.normal[1] * mtd.normal[0],
+                                          gp.normal[0] * mtd.normal[0] + gp.normal[1] * mtd.normal[1]));
+                }
+                cell->ratio_med = median(ratio, per_cell); /* (sorts) */
+                cell->ratio_min = ratio[0];
+                cell->ratio_max = ratio[per_cell - 1];
+                cell->angle_med = median(angle, per_cell);
+                cell->angle_max = angle[per_cell - 1];
+                if (csv)
+                    fprintf(csv, "%g,%g,%s,%.6g,%.6g,%.6g,%.6g,%.6g\n", grid_ab[a], grid_K[k], reg ? "moderate" : "light",
+                            cell->ratio_med, cell->ratio_min, cell->ratio_max, cell->angle_med, cell->angle_max);
+            }
+            printf("%8g %6g | %8.3f %8.3f %8.3f %9.3f | %8.3f %8.3f %8.3f %9.3f\n", grid_ab[a], grid_K[k],
+                   cells[0][a][k].ratio_med, cells[0][a][k].ratio_max, cells[0][a][k].angle_med, cells[0][a][k].angle_max,
+                   cells[1][a][k].ratio_med, cells[1][a][k].ratio_max, cells[1][a][k].angle_med, cells[1][a][k].angle_max);
+        }
+    if (csv) fclose(csv);
+    snprintf(path, sizeof path, "%s/gp_vs_depth.svg", out_dir);
+    svg = fopen(path, "w");
+    if (svg) {
+        fprintf(svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"980\" height=\"360\" font-family=\"sans-serif\">\n"
+                     "<rect width=\"980\" height=\"360\" fill=\"white\"/>\n");
+        svg_panel(svg, 60, 40, 330, 260, "median GP overlap / true depth (solid light, dashed moderate)", 0.9, 3.0, 1,
+                  cells, 0);
+        svg_panel(svg, 560, 40, 330, 260, "median angle GP normal / common normal (rad)", 0.0, 1.0, 0, cells, 1);
+        fprintf(svg, "</svg>\n");
+        fclose(svg);
+    }
+    printf("(written: %s/gp_vs_depth.csv and %s/gp_vs_depth.svg)\n", out_dir, out_dir);
+    free(ratio);
+    free(angle);
+}
+
 /* One pass of one call over the pairs: what callgrind counts. */
 static int count_mode(const char *call, int shape, int regime) {
     if (strncmp(call, "scene", 5) == 0) return count_scene(call);
@@ -276,6 +393,7 @@ static int count_mode(const char *call, int shape, int regime) {
 int main(int argc, char **argv) {
     static workload w;
     const int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+    const char *out_dir = argc > 2 && strcmp(argv[argc - 2], "--out") == 0 ? argv[argc - 1] : ".";
     if (argc == 5 && strcmp(argv[1], "--count") == 0) return count_mode(argv[2], atoi(argv[3]), atoi(argv[4]));
     const int n = quick ? 100 : MAX_PAIRS;
     const char *regimes[] = {"light", "moderate", "near miss", "far apart"};
@@ -316,5 +434,6 @@ int main(int argc, char **argv) {
         printf("  %.1f ns per query, %.2f iterations\n", tw, it);
     }
     scene_rows(quick);
+    gp_versus_depth(quick ? 4 : 40, out_dir);
     return 0;
 }

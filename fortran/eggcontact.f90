@@ -69,7 +69,7 @@ module eggcontact
   end type egg_batch_stats
 
   public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
-            egg_contact_query, egg_wall_query, egg_broad_phase, egg_batch_contacts, egg_strerror, &
+            egg_contact_query, egg_penetration_query, egg_wall_query, egg_broad_phase, egg_batch_contacts, egg_strerror, &
             egg_version_string
 
   ! The C functions without optional arguments are bound directly.
@@ -134,6 +134,15 @@ module eggcontact
       type(egg_contact), intent(inout) :: out
       integer(c_int) :: c_contact_query
     end function c_contact_query
+
+    function c_penetration_query(s1, q1, s2, q2, opt, out) bind(C, name="egg_penetration_query")
+      import :: egg_shape, egg_pose, egg_contact, c_ptr, c_int
+      type(egg_shape), intent(in) :: s1, s2
+      type(egg_pose), intent(in) :: q1, q2
+      type(c_ptr), value :: opt
+      type(egg_contact), intent(inout) :: out
+      integer(c_int) :: c_penetration_query
+    end function c_penetration_query
 
     function c_wall_query(s, q, origin, normal, opt, out) bind(C, name="egg_wall_query")
       import :: egg_shape, egg_pose, egg_contact, c_ptr, c_int, c_double
@@ -203,6 +212,15 @@ contains
     integer(c_int) :: egg_contact_query
     egg_contact_query = c_contact_query(s1, q1, s2, q2, options_pointer(opt), out)
   end function egg_contact_query
+
+  function egg_penetration_query(s1, q1, s2, q2, opt, out)
+    type(egg_shape), intent(in) :: s1, s2
+    type(egg_pose), intent(in) :: q1, q2
+    type(egg_options), intent(in), optional, target :: opt
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: egg_penetration_query
+    egg_penetration_query = c_penetration_query(s1, q1, s2, q2, options_pointer(opt), out)
+  end function egg_penetration_query
 
   function egg_wall_query(s, q, origin, normal, opt, out)
     type(egg_shape), intent(in) :: s

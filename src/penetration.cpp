@@ -90,6 +90,62 @@ struct MtdResult {
     bool converged;
 };
 
+// Newton on (phi, t1, t2) together: the two support conditions (each
+// tangent perpendicular to n) and s'(phi) = 0, from a sample's direction and
+// support points.  The Jacobian is an arrow: eliminating t1 and t2 leaves
+// the step in phi with s'' = rho1 + rho2 - s (at the answer).  Cheaper than
+// the nested search (two curve evaluations per step, no inner loops), but
+// less guarded: long steps are shortened, and it gives up (false) where its
+// model fails (a support condition at a minimum instead of a maximum,
+// s'' <= 0, max_iter); the caller then searches the nested way.
+bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
+               double sn1, double c2, double sn2, const Settings &set, MtdResult *out) {
+    const int iterations = set.max_iter < 30 ? set.max_iter : 30;
+    for (int it = 0; it < iterations; ++it) {
+        const CurvePoint p = curve_point(s1, c1, sn1), q = curve_point(s2, c2, sn2);
+        const double ux = T.r00 * nc + T.r10 * ns, uy = T.r01 * nc + T.r11 * ns;    // n in egg 1's frame
+        const double vx = T.r10 * nc - T.r00 * ns, vy = T.r11 * nc - T.r01 * ns;    // n' in egg 1's frame
+        const double G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
+        const double G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
+        double P1x, P1y;
+        T.apply(p.x, p.y, &P1x, &P1y);
+        const double Dx = P1x - q.x, Dy = P1y - q.y;
+        const double depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
+        // n' . P1'(t1) = n'_1 . p'(t1), the same in egg 1's frame; n' . P2'(t2) = M2
+        const double B1 = M1, B2 = -M2;
+        if (!(H1 < 0.0) || !(H2 > 0.0)) return false;  // not at the supports' maxima
+        const double S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
+        if (!(S2 > 0.0)) return false;
+        double dphi = (-G3 + B1 * G1 / H1 + B2 * G2 / H2) / S2;
+        double dt1 = (-G1 - M1 * dphi) / H1, dt2 = (-G2 - M2 * dphi) / H2;
+        // a long step is shortened, all three alike (a trust region)
+        const double longest = max2(std::fabs(dphi) / 0.2, max2(std::fabs(dt1), std::fabs(dt2)) / 0.4);
+        if (!(longest < 1e3)) return false;
+        if (longest > 1.0) {
+            dphi /= longest;
+            dt1 /= longest;
+            dt2 /= longest;
+        }
+        rotate(&nc, &ns, dphi);
+        rotate(&c1, &sn1, dt1);
+        rotate(&c2, &sn2, dt2);
+        out->evaluations += 2;
+        if (std::fabs(dphi) < set.tol && std::fabs(dt1) < set.tol && std::fabs(dt2) < set.tol) {
+            // converged: the points where the last step lands
+            const CurvePoint pe = curve_point(s1, c1, sn1), qe = curve_point(s2, c2, sn2);
+            T.apply(pe.x, pe.y, &out->P1x, &out->P1y);
+            out->P2x = qe.x;
+            out->P2y = qe.y;
+            out->nc = nc;
+            out->ns = ns;
+            out->depth = nc * (out->P1x - out->P2x) + ns * (out->P1y - out->P2y);
+            out->converged = true;
+            return true;
+        }
+    }
+    return false;
+}
+
 constexpr int kRim = 8;  // boundary samples per egg (a multiple of 4: tips, flanks, blunt end)
 
 // kRim boundary points of an egg, in egg 2's frame (map T from the egg's
@@ -155,6 +211,13 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
     MtdResult r{};
     r.depth = HUGE_VAL;
     auto descend = [&](const Sample &m) {
+        MtdResult j{};
+        if (joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, &j)) {
+            sep.evaluations += j.evaluations;
+            if (j.depth < r.depth) r = j;
+            return;
+        }
+        sep.evaluations += j.evaluations;
         sep.w1.c = m.c1;
         sep.w1.s = m.sn1;
         sep.w2.c = m.c2;

@@ -128,6 +128,14 @@ contains
     call check(st == EGG_OK .and. c%touching == 1, 'tip to tip touching')
     call check(abs(c%overlap - 0.01d0) < 1d-13, 'tip to tip overlap 0.01')
     call check(abs(c%normal(1) - 1d0) < 1d-12 .and. abs(c%normal(2)) < 1d-12, 'tip to tip normal')
+    ! on the axis the true depth is the GP overlap
+    st = egg_penetration_query(e, q1, e, q2, out=c_opt)
+    call check(st == EGG_OK .and. c_opt%touching == 1 .and. abs(c_opt%overlap - 0.01d0) < 1d-12, &
+               'penetration: tip to tip depth 0.01')
+    call check(abs(c_opt%normal(1) - 1d0) < 1d-9, 'penetration: normal along the axis')
+    call egg_options_default(o)
+    st = egg_penetration_query(e, q1, e, q2, o, c_opt)
+    call check(st == EGG_OK .and. abs(c_opt%overlap - 0.01d0) < 1d-12, 'penetration: opt present')
     call egg_options_default(o)
     call check(o%solver == EGG_SOLVER_NEWTON .and. o%tol > 0d0 .and. o%max_iter > 0, 'default options')
     st = egg_contact_query(e, q1, e, q2, o, c_opt)  ! opt present
