@@ -264,10 +264,11 @@ typedef struct gp_cell {
     double ratio_med, ratio_min, ratio_max, angle_med, angle_max;
 } gp_cell;
 
+/* One panel: for each a/b, the median (solid) and the worst (dotted) over K. */
 static void svg_panel(FILE *f, double x0, double y0, double w, double h, const char *title, double ymin, double ymax,
-                      int logy, gp_cell cells[2][GRID_AB][GRID_K], int which) {
+                      int logy, gp_cell cells[GRID_AB][GRID_K], int which) {
     static const char *colours[GRID_AB] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02"};
-    int a, k, reg;
+    int a, k, worst;
 #define PX(i) (x0 + w * (i) / (GRID_K - 1.0))
 #define PY(v) (y0 + h - h * ((logy ? log10(v) : (v)) - (logy ? log10(ymin) : ymin)) / \
                ((logy ? log10(ymax) : ymax) - (logy ? log10(ymin) : ymin)))
@@ -280,12 +281,13 @@ static void svg_panel(FILE *f, double x0, double y0, double w, double h, const c
         const double v = logy ? ymin * pow(ymax / ymin, k / 4.0) : ymin + (ymax - ymin) * k / 4.0;
         fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" text-anchor=\"end\">%.3g</text>\n", x0 - 4, PY(v) + 3, v);
     }
-    for (reg = 0; reg < 2; ++reg)
+    for (worst = 0; worst < 2; ++worst)
         for (a = 0; a < GRID_AB; ++a) {
-            fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"1.5\"%s points=\"", colours[a],
-                    reg ? " stroke-dasharray=\"4 3\"" : "");
+            fprintf(f, "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"%s\"%s points=\"", colours[a],
+                    worst ? "1" : "2", worst ? " stroke-dasharray=\"2 3\"" : "");
             for (k = 0; k < GRID_K; ++k) {
-                double v = which == 0 ? cells[reg][a][k].ratio_med : cells[reg][a][k].angle_med;
+                const gp_cell *c = &cells[a][k];
+                double v = which == 0 ? (worst ? c->ratio_max : c->ratio_med) : (worst ? c->angle_max : c->angle_med);
                 v = v < ymin ? ymin : v > ymax ? ymax : v;
                 fprintf(f, "%.1f,%.1f ", PX(k), PY(v));
             }
@@ -355,11 +357,13 @@ static void gp_versus_depth(int per_cell, const char *out_dir) {
     snprintf(path, sizeof path, "%s/gp_vs_depth.svg", out_dir);
     svg = fopen(path, "w");
     if (svg) {
-        fprintf(svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"980\" height=\"360\" font-family=\"sans-serif\">\n"
-                     "<rect width=\"980\" height=\"360\" fill=\"white\"/>\n");
-        svg_panel(svg, 60, 40, 330, 260, "median GP overlap / true depth (solid light, dashed moderate)", 0.9, 3.0, 1,
-                  cells, 0);
-        svg_panel(svg, 560, 40, 330, 260, "median angle GP normal / common normal (rad)", 0.0, 1.0, 0, cells, 1);
+        fprintf(svg, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"980\" height=\"700\" font-family=\"sans-serif\">\n"
+                     "<rect width=\"980\" height=\"700\" fill=\"white\"/>\n");
+        svg_panel(svg, 60, 40, 330, 260, "GP overlap / true depth, light overlaps (median, worst dotted)", 0.9, 20.0, 1,
+                  cells[0], 0);
+        svg_panel(svg, 560, 40, 330, 260, "angle GP normal / common normal (rad), light", 0.0, 1.6, 0, cells[0], 1);
+        svg_panel(svg, 60, 390, 330, 260, "GP overlap / true depth, moderate overlaps", 0.9, 20.0, 1, cells[1], 0);
+        svg_panel(svg, 560, 390, 330, 260, "angle GP normal / common normal (rad), moderate", 0.0, 1.6, 0, cells[1], 1);
         fprintf(svg, "</svg>\n");
         fclose(svg);
     }
