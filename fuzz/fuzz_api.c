@@ -81,6 +81,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     check_contact(st, &c);
     if (st != EGG_EINVAL && c.touching && pre == 0) abort(); /* a pre-check false negative */
     if ((st1 != EGG_OK || st2 != EGG_OK) && st != EGG_EINVAL) abort();
+    st = egg_penetration_query(&s1, &q1, &s2, &q2, o, &c);
+    check_contact(st, &c);
+    if (st != EGG_EINVAL && c.touching && pre == 0) abort(); /* a depth for eggs certainly apart */
+    st = egg_contact_query(&s1, &q1, &s2, &q2, o, &c);        /* (c again: the GP contact, for the batch below) */
     {   /* the same pair as a scene of two: the broad phase and the batch agree with it */
         const egg_shape shapes[2] = {s1, s2};
         const egg_pose poses[2] = {q1, q2};
