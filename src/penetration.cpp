@@ -175,18 +175,25 @@ struct Rim {
             uc = t;
         }
     }
-    // the sample least far along (dx, dy): this egg's approximate support point against it
-    int lowest(double dx, double dy) const {
-        int best = 0;
-        double v = dx * x[0] + dy * y[0];
-        for (int k = 1; k < kRim; ++k) {
+    // the sample least far along (dx, dy): this egg's approximate support
+    // point against it; a walk from `from` (d . p is unimodal around a convex
+    // polygon), short when `from` is the answer for a nearby direction
+    int lowest(double dx, double dy, int from) const {
+        double v = dx * x[from] + dy * y[from];
+        for (int step = 1, moves = 0; moves < kRim;) {
+            const int k = (from + step + kRim) % kRim;
             const double w = dx * x[k] + dy * y[k];
             if (w < v) {
                 v = w;
-                best = k;
+                from = k;
+                ++moves;
+            } else if (step == 1 && moves == 0) {
+                step = -1;  // not forward: try backward
+            } else {
+                break;
             }
         }
-        return best;
+        return from;
     }
 };
 
@@ -203,8 +210,16 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
         samples[n++] = Sample{nc, ns, nc * (r1.x[k] - r2.x[j]) + ns * (r1.y[k] - r2.y[j]), r1.c[k], r1.s[k], r2.c[j],
                               r2.s[j]};
     };
-    for (int k = 0; k < kRim; ++k) add(r1.nx[k], r1.ny[k], k, r2.lowest(r1.nx[k], r1.ny[k]));
-    for (int j = 0; j < kRim; ++j) add(-r2.nx[j], -r2.ny[j], r1.lowest(r2.nx[j], r2.ny[j]), j);
+    // (the directions turn counter-clockwise sample by sample: each support
+    // walk starts from the last one's answer)
+    for (int k = 0, j = 0; k < kRim; ++k) {
+        j = r2.lowest(r1.nx[k], r1.ny[k], j);
+        add(r1.nx[k], r1.ny[k], k, j);
+    }
+    for (int j = 0, k = 0; j < kRim; ++j) {
+        k = r1.lowest(r2.nx[j], r2.ny[j], k);
+        add(-r2.nx[j], -r2.ny[j], k, j);
+    }
     int best = 0;
     for (int k = 1; k < n; ++k)
         if (samples[k].g < samples[best].g) best = k;
@@ -241,14 +256,21 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
     // (rho1 + rho2 at most) times the square of the largest gap between
     // sampled directions.  (A sample's s is never above the true one: its
     // support points are boundary points, not the farthest ones.)
+    // (each egg's samples already turn counter-clockwise: two cyclic runs
+    // to merge, by a monotone stand-in for the angle in [0, 2 pi))
     int order[2 * kRim];
     double key[2 * kRim];
+    int first[2] = {0, kRim};
     for (int k = 0; k < n; ++k) {
-        // a monotone stand-in for the angle in [0, 2 pi): no trigonometry
         key[k] = samples[k].ns >= 0.0 ? 1.0 - samples[k].nc : 3.0 + samples[k].nc;
-        int i = k;
-        for (; i > 0 && key[order[i - 1]] > key[k]; --i) order[i] = order[i - 1];
-        order[i] = k;
+        if (key[k] < key[first[k / kRim]]) first[k / kRim] = k;
+    }
+    for (int i = 0, a = 0, b = 0; i < n; ++i) {
+        const int ka = (first[0] + a) % kRim, kb = kRim + (first[1] - kRim + b) % kRim;
+        const bool take_a = b == kRim || (a < kRim && key[ka] <= key[kb]);
+        order[i] = take_a ? ka : kb;
+        a += take_a;
+        b += !take_a;
     }
     double gap2 = 0.0;  // the largest gap between neighbours, squared (an upper bound)
     int near = -1, other = -1;
