@@ -1,4 +1,4 @@
-add_executable(egg_bench bench.c)
+add_executable(egg_bench bench.c ${PROJECT_SOURCE_DIR}/tests/reference.c)
 target_include_directories(egg_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(egg_bench PRIVATE eggcontact_static m)
 if(BUILD_TESTING)

@@ -23,6 +23,7 @@
 
 #include "eggcontact.h"
 #include "pairs.h"
+#include "reference.h"
 #include "scene.h"
 
 #include <unistd.h>
@@ -251,6 +252,36 @@ static void scene_rows(int quick) {
            " step: broad phase + batch contacts, candidate pairs per second)\n", cores);
 }
 
+/* Accuracy of the depth against the long-double reference (ref_mtd, as in
+   test_penetration): worst errors over `per_row` pairs of each shape and
+   overlap regime, as fractions of the stated bounds. */
+static void depth_accuracy(int per_row) {
+    size_t sh;
+    int reg, i;
+    printf("\negg_penetration_query against the long-double reference (%d pairs per row; worst error as a\n"
+           "fraction of the stated bound: depth 1e-9 min(b) + 1e-6 depth, normal 1e-6 rad):\n", per_row);
+    printf("%-17s %-10s %12s %12s\n", "shape", "regime", "depth err", "normal err");
+    for (sh = 1; sh < sizeof shapes / sizeof shapes[0]; ++sh)
+        for (reg = 0; reg < 2; ++reg) {
+            static workload w;
+            double wd = 0.0, wn = 0.0;
+            make_workload(&w, shapes[sh].a, shapes[sh].b, shapes[sh].K, reg, per_row, 500 + 10 * sh + reg);
+            for (i = 0; i < w.n; ++i) {
+                egg_contact c;
+                ref_egg e1, e2;
+                long double n[2], p1[2], p2[2], d;
+                egg_penetration_query(&w.s, &w.q1[i], &w.s, &w.q2[i], NULL, &c);
+                ref_make(&e1, w.s.a, w.s.b, w.s.K, w.q1[i].x, w.q1[i].y, w.q1[i].theta);
+                ref_make(&e2, w.s.a, w.s.b, w.s.K, w.q2[i].x, w.q2[i].y, w.q2[i].theta);
+                d = ref_mtd(&e1, &e2, n, p1, p2);
+                wd = fmax(wd, fabs(c.overlap - (double)d) / (1e-9 * w.s.b + 1e-6 * (double)d));
+                wn = fmax(wn, fabs(atan2(c.normal[0] * (double)n[1] - c.normal[1] * (double)n[0],
+                                         c.normal[0] * (double)n[0] + c.normal[1] * (double)n[1])) / 1e-6);
+            }
+            printf("%-17s %-10s %12.3g %12.3g\n", shapes[sh].name, reg ? "moderate" : "light", wd, wn);
+        }
+}
+
 /* GP contact against the true depth over the shape grid: for each a/b and
    K (both eggs the same shape), light and moderate overlaps, the ratio GP
    overlap / depth and the angle between the GP normal and the common
@@ -438,6 +469,7 @@ int main(int argc, char **argv) {
         printf("  %.1f ns per query, %.2f iterations\n", tw, it);
     }
     scene_rows(quick);
+    depth_accuracy(quick ? 2 : 16);
     gp_versus_depth(quick ? 4 : 40, out_dir);
     return 0;
 }
