@@ -2,7 +2,9 @@
 #
 #   make demo      install missing Debian packages, build and run the demo
 #   make test      install missing Debian packages, build with CMake, run CTest
-#   make bench     the benchmark (instruction counts and times, side by side)
+#   make bench     the benchmarks: every call's cost, scenes, the GP contact against
+#                  the true depth, and the speed-accuracy trade against the alternatives
+#                  (tables, build/*.csv and build/*.svg)
 #   make lib       static and shared library with only a compiler, GSL and make
 #   make examples  the C examples, against the plain-make library
 #   make install   PREFIX=/usr/local (DESTDIR is honoured)
@@ -117,8 +119,9 @@ test: deps
 
 bench: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
-	cmake --build $(CMAKE_BUILD) -j 2 --target egg_bench
+	cmake --build $(CMAKE_BUILD) -j 2 --target egg_bench egg_tradeoff
 	$(CMAKE_BUILD)/bench/egg_bench --out $(BUILD)
+	$(CMAKE_BUILD)/bench/egg_tradeoff --csv $(BUILD)/tradeoff.csv --svg $(BUILD)/tradeoff.svg
 
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer, and the
 # threaded test under ThreadSanitizer (CI runs both).  The packaging tests

@@ -5,3 +5,22 @@ if(BUILD_TESTING)
   # a smoke run, so that the benchmark cannot rot (no timing is checked)
   add_test(NAME bench_quick COMMAND egg_bench --quick)
 endif()
+
+# The speed-accuracy trade against the alternatives (issue: the benchmark):
+# libccd (Debian libccd-dev) for the MPR and GJK+EPA comparators when found.
+find_package(ccd QUIET)
+add_executable(egg_tradeoff tradeoff.c ${PROJECT_SOURCE_DIR}/tests/reference.c)
+target_include_directories(egg_tradeoff PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(egg_tradeoff PRIVATE eggcontact_static m)
+# (the flags, for the report)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bench_flags.h
+     "#define EGG_BENCH_FLAGS \"${CMAKE_C_COMPILER_ID} ${CMAKE_C_COMPILER_VERSION}, C flags '${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_bt}}'; library: ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} -std=c++17 '${CMAKE_CXX_FLAGS_${_bt}}' -fno-math-errno -ffp-contract=off, hot path cloned for x86-64-v3 and baseline\"\n")
+target_include_directories(egg_tradeoff PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+if(ccd_FOUND)
+  target_compile_definitions(egg_tradeoff PRIVATE EGG_HAVE_CCD)
+  target_link_libraries(egg_tradeoff PRIVATE ccd)
+endif()
+if(BUILD_TESTING)
+  add_test(NAME tradeoff_quick COMMAND egg_tradeoff --quick --csv tradeoff_quick.csv --svg tradeoff_quick.svg)
+endif()
