@@ -530,6 +530,16 @@ int main(int argc, char **argv) {
         printf("eggcontact %s speed-accuracy benchmark%s: %d pairs per shape and regime, median of %d runs\n",
                egg_version_string(), quick ? " (quick)" : "", n, REPS);
         printf("compiler: %s, built with %s\n", __VERSION__, EGG_BENCH_FLAGS);
+        { /* the machine */
+            FILE *ci = fopen("/proc/cpuinfo", "r");
+            char line[256];
+            while (ci && fgets(line, sizeof line, ci))
+                if (!strncmp(line, "model name", 10)) {
+                    printf("machine: %s", strchr(line, ':') ? strchr(line, ':') + 2 : line);
+                    break;
+                }
+            if (ci) fclose(ci);
+        }
         if (csv)
             fprintf(csv, "shape,regime,method,definition,ns,ratio_to_default,iters_mean,iters_max,overlap_err_median,"
                          "overlap_err_max,point_err_median,point_err_max,normal_err_median,normal_err_max,wrong_touching,"
@@ -650,6 +660,57 @@ int main(int argc, char **argv) {
                 fclose(f);
                 printf("\nplot: %s\n", svg_name);
             }
+        }
+        /* egg_wall_query: each egg set's first shape resting on the wall y = 0
+           with light overlaps; error against the long-double reference */
+        printf("\negg_wall_query (light overlaps on the wall y = 0): ns, overlap error / b median (max):\n");
+        for (s = 1; s < NSETS - 1; ++s) {
+            test_rng r = {900 + s};
+            const double o[2] = {0.0, 0.0}, nrm[2] = {0.0, 1.0};
+            egg_shape sh;
+            egg_pose *q = (egg_pose *)malloc((size_t)n * sizeof(egg_pose));
+            double t[REPS], acc = 0.0, *err = scratch;
+            int rep;
+            egg_shape_init(&sh, sqrt(sets[s].ab), 1.0 / sqrt(sets[s].ab), sets[s].K);
+            for (i = 0; i < n; ++i) {
+                ref_egg e;
+                long double lowest[2];
+                q[i].x = 0.0;
+                q[i].y = 0.0;
+                q[i].theta = rng_range(&r, -3.2, 3.2);
+                ref_make(&e, sh.a, sh.b, sh.K, 0.0, 0.0, q[i].theta);
+                q[i].y = -(double)ref_wall(&e, o, nrm, lowest) - sh.b * pow(10.0, rng_range(&r, -6.0, -2.0));
+            }
+            for (rep = 0; rep < REPS; ++rep) {
+                const double t0 = now_ns();
+                for (i = 0; i < n; ++i) {
+                    egg_contact c;
+                    egg_wall_query(&sh, &q[i], o, nrm, NULL, &c);
+                    acc += c.overlap;
+                }
+                t[rep] = (now_ns() - t0) / n;
+            }
+            sink = acc;
+            for (i = 0; i < n; ++i) {
+                egg_contact c;
+                ref_egg e;
+                long double lowest[2];
+                egg_wall_query(&sh, &q[i], o, nrm, NULL, &c);
+                ref_make(&e, sh.a, sh.b, sh.K, q[i].x, q[i].y, q[i].theta);
+                err[i] = fabs(c.overlap + (double)ref_wall(&e, o, nrm, lowest)) / sh.b;
+            }
+            {
+                const double tm = median(t, REPS), em = median(err, n);
+                printf("  %-14s %8.1f ns, %9.2g (%9.2g)\n", sets[s].name, tm, em, err[n - 1]);
+                if (csv_name) {
+                    FILE *c2 = fopen(csv_name, "a");
+                    if (c2) {
+                        fprintf(c2, "%s,light,egg_wall_query,wall,%.2f,,,,%.3g,%.3g,,,,,0,,\n", sets[s].name, tm, em, err[n - 1]);
+                        fclose(c2);
+                    }
+                }
+            }
+            free(q);
         }
         if (csv_name) printf("table: %s\n", csv_name);
         free(p);
