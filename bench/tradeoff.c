@@ -35,6 +35,7 @@
 #include "bench_flags.h"
 #include "eggcontact.h"
 #include "pairs.h"
+#include "polygon.h"
 #include "reference.h"
 
 #ifdef EGG_HAVE_CCD
@@ -252,61 +253,18 @@ static int run_poly(const method *m, const pair *p, answer *a) {
     return st;
 }
 
-/* (c) inscribed polygons: vertices at evenly spaced t in the local frame,
-   made once per shape; each query moves them and finds the minimum
-   translation distance over both polygons' edge normals by rotating calipers. */
+/* (c) inscribed polygons (tests/polygon.h): each query places the vertices
+   and finds the minimum translation distance by rotating calipers. */
 #define MAX_POLY 512
 static double local_vertices[2][2 * MAX_POLY];
 
-static void place_polygon(const egg_shape *s, const egg_pose *q, int n, double *v) {
-    const double c = cos(q->theta), sn = sin(q->theta);
-    int k;
-    for (k = 0; k < n; ++k) {
-        const double t = 2.0 * PI * k / n, x = s->a * cos(t) - s->xc, y = s->b * sin(t) / sqrt(1.0 + s->K * cos(t));
-        v[2 * k] = q->x + c * x - sn * y;
-        v[2 * k + 1] = q->y + sn * x + c * y;
-    }
-}
-
 static int run_polygon(const method *m, const pair *p, answer *a) {
-    double *v[2] = {local_vertices[0], local_vertices[1]};
-    double best = HUGE_VAL;
-    int e, k, n = m->n;
     /* (the vertices are placed per query: the polygon's own cost of a move) */
-    place_polygon(&p->s1, &p->q1, n, v[0]);
-    place_polygon(&p->s2, &p->q2, n, v[1]);
+    double best;
+    polygon_place(&p->s1, &p->q1, m->n, local_vertices[0]);
+    polygon_place(&p->s2, &p->q2, m->n, local_vertices[1]);
     memset(a, 0, sizeof *a);
-    for (e = 0; e < 2; ++e) {
-        const double *A = v[e], *B = v[1 - e];
-        int j = 0;
-        double bv = HUGE_VAL;
-        for (k = 0; k < n; ++k) {
-            const double w = (A[3] - A[1]) * B[2 * k] - (A[2] - A[0]) * B[2 * k + 1];
-            if (w < bv) {
-                bv = w;
-                j = k;
-            }
-        }
-        for (k = 0; k < n; ++k) {
-            const int k1 = (k + 1) % n;
-            const double ex = A[2 * k1] - A[2 * k], ey = A[2 * k1 + 1] - A[2 * k + 1], len = sqrt(ex * ex + ey * ey);
-            const double mx = ey / len, my = -ex / len;
-            double s;
-            for (;;) {
-                const int j1 = (j + 1) % n;
-                if (mx * B[2 * j1] + my * B[2 * j1 + 1] <= mx * B[2 * j] + my * B[2 * j + 1]) j = j1;
-                else break;
-            }
-            s = mx * A[2 * k] + my * A[2 * k + 1] - (mx * B[2 * j] + my * B[2 * j + 1]);
-            if (s < best) {
-                best = s;
-                a->normal[0] = e == 0 ? mx : -mx;
-                a->normal[1] = e == 0 ? my : -my;
-                a->point[0] = 0.5 * (B[2 * j] + A[2 * k] - s * mx);
-                a->point[1] = 0.5 * (B[2 * j + 1] + A[2 * k + 1] - s * my);
-            }
-        }
-    }
+    best = polygon_mtd(local_vertices[0], local_vertices[1], m->n, a->normal, a->point);
     a->touching = best > 0.0;
     a->overlap = a->touching ? best : 0.0;
     return 0;

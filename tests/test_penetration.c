@@ -5,6 +5,7 @@
  * swap and rigid-motion invariance; dense polygons converge to it; near
  * misses; the GSL cross-check; bad input. */
 #include "common.h"
+#include "polygon.h"
 
 #include <float.h>
 #include <stdlib.h>
@@ -181,51 +182,17 @@ static void test_translation_and_symmetry(void **state) {
     }
 }
 
-/* The MTD of two convex polygons inscribed in the eggs (n vertices each),
-   by rotating calipers over the edge normals of both, in long double. */
-static long double polygon_mtd(const egg_shape *s[2], const egg_pose *q[2], int n, long double dir[2]) {
-    long double *v[2];
-    long double best = INFINITY;
-    int e, k;
-    for (e = 0; e < 2; ++e) {
-        const long double c = cosl(q[e]->theta), sn = sinl(q[e]->theta);
-        v[e] = (long double *)malloc(2 * (size_t)n * sizeof(long double));
-        for (k = 0; k < n; ++k) {
-            const long double t = 2.0L * 3.141592653589793238462643383279502884L * k / n;
-            const long double x = s[e]->a * cosl(t) - s[e]->xc, y = s[e]->b * sinl(t) / sqrtl(1.0L + s[e]->K * cosl(t));
-            v[e][2 * k] = q[e]->x + c * x - sn * y;
-            v[e][2 * k + 1] = q[e]->y + sn * x + c * y;
-        }
-    }
-    for (e = 0; e < 2; ++e) { /* the edge normals of polygon e; the other's support against them */
-        const long double *A = v[e], *B = v[1 - e];
-        int j = 0;
-        long double bv = INFINITY;
-        for (k = 0; k < n; ++k) { /* the start: a full scan */
-            const long double ex = A[2] - A[0], ey = A[3] - A[1], w = ey * B[2 * k] - ex * B[2 * k + 1];
-            if (w < bv) { bv = w; j = k; }
-        }
-        for (k = 0; k < n; ++k) {
-            const int k1 = (k + 1) % n;
-            const long double ex = A[2 * k1] - A[2 * k], ey = A[2 * k1 + 1] - A[2 * k + 1], len = sqrtl(ex * ex + ey * ey);
-            const long double mx = ey / len, my = -ex / len; /* outward (counter-clockwise polygon) */
-            long double s_;
-            for (;;) { /* the other's lowest vertex along m moves forward with the edges */
-                const int j1 = (j + 1) % n;
-                if (mx * B[2 * j1] + my * B[2 * j1 + 1] <= mx * B[2 * j] + my * B[2 * j + 1]) j = j1;
-                else break;
-            }
-            s_ = mx * A[2 * k] + my * A[2 * k + 1] - (mx * B[2 * j] + my * B[2 * j + 1]);
-            if (s_ < best) {
-                best = s_;
-                dir[0] = e == 0 ? mx : -mx; /* from egg 1 towards egg 2 */
-                dir[1] = e == 0 ? my : -my;
-            }
-        }
-    }
-    free(v[0]);
-    free(v[1]);
-    return best;
+/* The MTD of two inscribed polygons of n vertices. */
+static double inscribed_mtd(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2, int n,
+                            double dir[2]) {
+    double *v1 = (double *)malloc(2 * (size_t)n * sizeof(double)), *v2 = (double *)malloc(2 * (size_t)n * sizeof(double));
+    double point[2], d;
+    polygon_place(s1, q1, n, v1);
+    polygon_place(s2, q2, n, v2);
+    d = polygon_mtd(v1, v2, n, dir, point);
+    free(v1);
+    free(v2);
+    return d;
 }
 
 static void test_dense_polygons(void **state) {
@@ -237,24 +204,18 @@ static void test_dense_polygons(void **state) {
         test_pair p;
         egg_shape s1, s2;
         egg_contact c;
-        const egg_shape *s[2];
-        const egg_pose *q[2];
-        long double d2k, d20k, dir[2];
+        double d2k, d20k, dir[2];
         random_pair(&r, 1, &sp, &p);
         make_shapes(&p, &s1, &s2);
-        s[0] = &s1;
-        s[1] = &s2;
-        q[0] = &p.q1;
-        q[1] = &p.q2;
         assert_int_equal(egg_penetration_query(&s1, &p.q1, &s2, &p.q2, NULL, &c), EGG_OK);
-        d2k = polygon_mtd(s, q, 2000, dir);
-        d20k = polygon_mtd(s, q, 20000, dir);
-        print_message("polygons: depth %.12f, 2000-gons %.12Lf, 20000-gons %.12Lf\n", c.overlap, d2k, d20k);
+        d2k = inscribed_mtd(&s1, &p.q1, &s2, &p.q2, 2000, dir);
+        d20k = inscribed_mtd(&s1, &p.q1, &s2, &p.q2, 20000, dir);
+        print_message("polygons: depth %.12f, 2000-gons %.12f, 20000-gons %.12f\n", c.overlap, d2k, d20k);
         /* inscribed polygons: below the depth, closer with more vertices (error ~ 1/n^2) */
         assert_true(d20k <= c.overlap + 1e-12 && d2k <= d20k + 1e-12);
         assert_true(c.overlap - d20k < 1e-6 * fmax(p.a1, p.a2));
         assert_true(c.overlap - d20k < 0.05 * (c.overlap - d2k) + 1e-13);
-        assert_true(angle_between(c.normal[0], c.normal[1], (double)dir[0], (double)dir[1]) < 1e-3);
+        assert_true(angle_between(c.normal[0], c.normal[1], dir[0], dir[1]) < 1e-3);
     }
 }
 
