@@ -6,12 +6,12 @@
 //   s'(phi) = n'.(P1 - P2),   s''(phi) = rho1 + rho2 - s
 // (rho: the radii of curvature at the support points).  The depth is the
 // global minimum of s, positive exactly when the eggs overlap (the
-// separating-axis theorem; eggs are convex).  It is found by the safeguarded
-// Newton method of the particular points (newton.hpp), now on phi, from the
-// lowest of 25 sampled directions (uniform, the eggs' axes, the line of
-// centres), each support point by an inner Newton search warm-started from
-// the last.  s can have several local minima; a second search runs from the
-// lowest sample of another valley when that sample is close to the first
+// separating-axis theorem; eggs are convex).  Starts: the normals of 8
+// boundary samples of each egg (Rim), their separations bounded from below
+// by the other egg's best sample; from the lowest, Newton on (phi, t1, t2)
+// together (joint_mtd), or where that fails the nested search (Newton on
+// phi, the method of the particular points, each support point by an inner
+// Newton search: Separation); a second valley when its samples allow a lower
 // minimum.  Support points come from the boundary parameter, not the
 // potential: no ghost zone enters.
 #include "query.hpp"
@@ -24,11 +24,6 @@
 namespace egg {
 namespace {
 
-
-// The ellipse's support point along (ux, uy): a start for the egg's.
-inline void support_start(const egg_shape &S, double ux, double uy, double *c, double *s) {
-    unit(S.a * ux, S.b * uy, c, s);
-}
 
 inline Support support_of(const egg_shape &S, double ux, double uy, double c, double s, double tol, int max_iter) {
     if (S.kind == EGG_KIND_CIRCLE) return Support{ux, uy, S.a * ux, S.a * uy, 0, true};
