@@ -1,7 +1,8 @@
 // Particular-point searches in lock-step: kLanes independent searches (of
-// different pairs) held as a structure of arrays, advanced one objective
-// evaluation per step by one loop over the lanes without branches, which the
-// compiler vectorises.  Each lane takes exactly the steps of the
+// different pairs) held as a structure of arrays of 4-lane vectors
+// (lanes.hpp), advanced one objective evaluation per step without branches
+// (every decision a lane mask; GCC's auto-vectoriser gave up on the plain
+// loop over lanes, hence explicit vectors).  Each lane takes exactly the steps of the
 // one-at-a-time search of a pair without sampled starts (newton_from with
 // two starts, then newton_minimize: the same helper functions, the same
 // operations in the same order, so the same bits).  A lane that leaves that
