@@ -85,8 +85,13 @@ static void check_pair(const egg_shape *s1, const egg_pose *q1, const egg_shape 
        them to ~1e-9 of it, and a support point moves by the curvature radius
        times the normal's error), and the doubles' spacing far out */
     pt_bound = 1e-8 * amax + 4.0 * DBL_EPSILON * fmax(fabs(q1->x), fabs(q1->y));
-    w->points = fmax(w->points, fmax(hypotl(c.p1[0] - p1[0], c.p1[1] - p1[1]),
-                                     hypotl(c.p2[0] - p2[0], c.p2[1] - p2[1])) / pt_bound);
+    /* (not on the nearly flat blunt face of K > 0.999, where a support point
+       slides by the curvature radius, b^2/(a(1 - K)) > 1e3 sizes, times
+       the normal's error: the point is ill-posed there, depth and normal
+       are not) */
+    if (s1->K <= 0.999 && s2->K <= 0.999)
+        w->points = fmax(w->points, fmax(hypotl(c.p1[0] - p1[0], c.p1[1] - p1[1]),
+                                         hypotl(c.p2[0] - p2[0], c.p2[1] - p2[1])) / pt_bound);
     /* at the answer the surface normals are opposite, along n */
     surface_normal(s1, q1, c.p1, m1);
     surface_normal(s2, q2, c.p2, m2);
@@ -97,7 +102,7 @@ static void check_pair(const egg_shape *s1, const egg_pose *q1, const egg_shape 
 
 static void test_shape_grid(void **state) {
     static const double ab[] = {1.0, 1.5, 2.0, 3.0, 4.0, 10.0, 20.0};
-    static const double Ks[] = {0.0, 0.3, 0.6, 0.9, 0.99, 0.999};
+    static const double Ks[] = {0.0, 0.3, 0.6, 0.9, 0.99, 0.999, 0.9999};
     static const double scales[] = {1.0, 1e-6, 1e3};
     test_rng r = {2024};
     worst w = {0, 0, 0, 0, 0};
