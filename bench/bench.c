@@ -25,6 +25,7 @@
 #include "pairs.h"
 #include "reference.h"
 #include "scene.h"
+#include "timing.h"
 
 #include <unistd.h>
 
@@ -36,17 +37,6 @@ typedef struct workload {
     egg_pose q1[MAX_PAIRS], q2[MAX_PAIRS];
     int n;
 } workload;
-
-static double now_ns(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e9 + ts.tv_nsec;
-}
-
-static int cmp_double(const void *a, const void *b) {
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
 
 /* regime: 0 light, 1 moderate, 2 near miss, 3 far apart */
 static void make_workload(workload *w, double a, double b, double K, int regime, int n, unsigned long long seed) {
@@ -111,8 +101,7 @@ static double time_call(const workload *w, int call, const egg_options *opt, dou
     }
     sink = acc;
     if (iters) *iters = (double)it / w->n;
-    qsort(t, REPS, sizeof t[0], cmp_double);
-    return t[REPS / 2];
+    return median(t, REPS);
 }
 
 static const struct { const char *name; double a, b, K; } shapes[] = {
@@ -193,11 +182,6 @@ static int count_scene(const char *call) {
     free(p);
     scene_free(&sc);
     return 0;
-}
-
-static double median(double *t, int n) {
-    qsort(t, (size_t)n, sizeof t[0], cmp_double);
-    return t[n / 2];
 }
 
 /* The scene rows: broad phase, one at a time, batch, whole step. */

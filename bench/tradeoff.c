@@ -37,6 +37,7 @@
 #include "pairs.h"
 #include "polygon.h"
 #include "reference.h"
+#include "timing.h"
 
 #ifdef EGG_HAVE_CCD
 #include <ccd/ccd.h>
@@ -337,23 +338,6 @@ static int run_ccd(const method *m, const pair *p, answer *a) {
 #endif
 
 /* ---- measuring ---- */
-
-static double now_ns(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec * 1e9 + ts.tv_nsec;
-}
-
-static int cmp_double(const void *x, const void *y) {
-    const double u = *(const double *)x, v = *(const double *)y;
-    return (u > v) - (u < v);
-}
-
-static double median(double *v, int n) {
-    if (n == 0) return 0.0;
-    qsort(v, (size_t)n, sizeof v[0], cmp_double);
-    return v[n / 2];
-}
 
 static double angle_between(const double u[2], const double v[2]) {
     return fabs(atan2(u[0] * v[1] - u[1] * v[0], u[0] * v[0] + u[1] * v[1]));

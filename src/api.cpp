@@ -46,6 +46,13 @@ int fail(egg_contact *out, int status) {
     return status;
 }
 
+// A pair query's arguments: shapes made by egg_shape_init, finite poses, valid options.
+bool read_pair(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+               const egg_options *opt, egg::Settings *set) {
+    return egg::shape_valid(s1) && egg::shape_valid(s2) && finite_pose(q1) && finite_pose(q2) &&
+           read_options(opt, set);
+}
+
 // A scene: shapes made by egg_shape_init, indices in range, finite poses.
 bool read_scene(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
                 egg::Scene *sc) {
@@ -96,9 +103,7 @@ int egg_touching(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, c
                  const egg_options *opt, int *touching) {
     if (touching) *touching = 0;
     egg::Settings set;
-    if (!touching || !egg::shape_valid(s1) || !egg::shape_valid(s2) || !finite_pose(q1) || !finite_pose(q2) ||
-        !read_options(opt, &set))
-        return EGG_EINVAL;
+    if (!touching || !read_pair(s1, q1, s2, q2, opt, &set)) return EGG_EINVAL;
     egg_contact c;
     const int st = egg::pair_query(*s1, *q1, *s2, *q2, set, egg::Level::kTouching, &c);
     *touching = c.touching;
@@ -108,18 +113,14 @@ int egg_touching(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, c
 int egg_contact_query(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
                       const egg_options *opt, egg_contact *out) {
     egg::Settings set;
-    if (!out || !egg::shape_valid(s1) || !egg::shape_valid(s2) || !finite_pose(q1) || !finite_pose(q2) ||
-        !read_options(opt, &set))
-        return fail(out, EGG_EINVAL);
+    if (!out || !read_pair(s1, q1, s2, q2, opt, &set)) return fail(out, EGG_EINVAL);
     return egg::pair_query(*s1, *q1, *s2, *q2, set, egg::Level::kContact, out);
 }
 
 int egg_penetration_query(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
                           const egg_options *opt, egg_contact *out) {
     egg::Settings set;
-    if (!out || !egg::shape_valid(s1) || !egg::shape_valid(s2) || !finite_pose(q1) || !finite_pose(q2) ||
-        !read_options(opt, &set))
-        return fail(out, EGG_EINVAL);
+    if (!out || !read_pair(s1, q1, s2, q2, opt, &set)) return fail(out, EGG_EINVAL);
     return egg::penetration_query(*s1, *q1, *s2, *q2, set, out);
 }
 

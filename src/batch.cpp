@@ -29,6 +29,7 @@ struct PairWork {
     const egg_shape *s1, *s2;
     const egg_pose *q2;
     PairFrame f;
+    Frame T21;             // egg 2's frame into egg 1's
     double c1x, c1y;       // egg 1's mass centre, in egg 2's frame
     double u1x, u1y;       // from egg 1's mass centre towards egg 2's, in egg 1's frame
     double u2x, u2y;       // and the reverse, in egg 2's frame
@@ -85,9 +86,9 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
             continue;
         }
         // gp_solve's set-up (query.cpp)
-        const Frame T21 = w.f.T12.inverse();
+        w.T21 = w.f.T12.inverse();
         double c2x, c2y;
-        T21.apply(s2.xc, 0.0, &c2x, &c2y);
+        w.T21.apply(s2.xc, 0.0, &c2x, &c2y);
         w.f.T12.apply(s1.xc, 0.0, &w.c1x, &w.c1y);
         w.c2_in_1 = inside(s1, c2x, c2y);
         if (level == Level::kTouching && w.c2_in_1) {
@@ -148,7 +149,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         [&](LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
             const egg_shape &A = *w.s2;
-            L.set_map(l, CurveMap(A, *w.s1, w.f.T12.inverse()));
+            L.set_map(l, CurveMap(A, *w.s1, w.T21));
             const double hx = w.m1x, hy = w.m1y;
             const double Lh = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
             LaneSearch::at(L.x1, l) = A.b * hx;

@@ -160,8 +160,7 @@ struct Rim {
             const CurvePoint p = curve_point(S, c[k], s[k]);
             double mx, my;
             unit(p.dy, -p.dx, &mx, &my);  // outward: the boundary runs counter-clockwise
-            const double v2 = p.dx * p.dx + p.dy * p.dy;
-            rho_max = max2(rho_max, 1.25 * v2 * std::sqrt(v2) / std::fabs(p.dx * p.ddy - p.dy * p.ddx));
+            rho_max = max2(rho_max, 1.25 * curvature_radius(p));
             T.apply(p.x, p.y, &x[k], &y[k]);
             nx[k] = T.r00 * mx + T.r01 * my;
             ny[k] = T.r10 * mx + T.r11 * my;
