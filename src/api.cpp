@@ -171,7 +171,8 @@ const char *egg_strerror(int status) {
         return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], K not in [0, 1), "
                "a shape not made by egg_shape_init, or bad options (solver unknown, max_iter not in "
                "[1, 100000], tol not > 0, check_tol < 0), or a bad scene (index out of range, a pair i == j, "
-               "negative count or capacity, unknown level)";
+               "negative count or capacity, unknown level), or a wall so far from the egg that their "
+               "coordinates' differences (or the contact's points) overflow";
     case EGG_ENOCONV: return "solver did not converge within max_iter; the result is its best estimate";
     case EGG_EMISMATCH: return "EGG_SOLVER_CHECKED: the Newton and GSL solvers disagree beyond check_tol";
     case EGG_ERANGE: return "output buffer too small; the count needed is reported";

@@ -1,7 +1,7 @@
 // The contacts of many candidate pairs.  Pairs are taken in chunks; in a
 // chunk, the pairs on the common path of the one-at-a-time query (Newton,
 // no sampled starts: every pair of shapes with a/b <= 3 and K <= 0.9 but two
-// circles) have their particular-point searches run in lock-step
+// circles, and not deep: query.hpp's kDeepNearness) have their particular-point searches run in lock-step
 // (lockstep.hpp), kLanes at a time; every other pair, and every lane that
 // leaves the common path, goes through the one-at-a-time query.  Either way
 // a pair's contact is the one egg_contact_query (or egg_touching) gives, to
@@ -30,10 +30,8 @@ struct PairWork {
     const egg_pose *q2;
     PairFrame f;
     Frame T21;             // egg 2's frame into egg 1's
-    double c1x, c1y;       // egg 1's mass centre, in egg 2's frame
     double u1x, u1y;       // from egg 1's mass centre towards egg 2's, in egg 1's frame
     double u2x, u2y;       // and the reverse, in egg 2's frame
-    bool c2_in_1;          // egg 2's mass centre inside egg 1
     double m1g, m1x, m1y;  // search 1: egg 2's potential at P1, and P1 in egg 2's frame
     int evaluations;
 };
@@ -87,12 +85,11 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         }
         // gp_solve's set-up (query.cpp)
         w.T21 = w.f.T12.inverse();
-        double c2x, c2y;
+        double c2x, c2y, c1x, c1y;
         w.T21.apply(s2.xc, 0.0, &c2x, &c2y);
-        w.f.T12.apply(s1.xc, 0.0, &w.c1x, &w.c1y);
-        w.c2_in_1 = inside(s1, c2x, c2y);
-        if (level == Level::kTouching && w.c2_in_1) {
-            out.touching = 1;  // a mass centre inside the other egg: certain, no search
+        w.f.T12.apply(s1.xc, 0.0, &c1x, &c1y);
+        if (min2(nearness(s1, c2x, c2y), nearness(s2, c1x, c1y)) < kDeepNearness) {  // deep (query.hpp)
+            one_at_a_time(slot);
             continue;
         }
         w.s1 = &s1;
@@ -100,8 +97,8 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         w.q2 = &q2;
         w.u1x = c2x - s1.xc;
         w.u1y = c2y;
-        w.u2x = w.c1x - s2.xc;
-        w.u2y = w.c1y;
+        w.u2x = c1x - s2.xc;
+        w.u2y = c1y;
         ch.list[n1++] = slot;
     }
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
@@ -137,7 +134,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         const PairWork &w = ch.work[slot];
         if (w.evaluations < 0) continue;
         egg_contact &out = ch.out[slot];
-        out.touching = w.m1g < 0.0 || w.c2_in_1;
+        out.touching = w.m1g < 0.0;
         out.iterations = w.evaluations;
         if (out.touching && level == Level::kContact) ch.list[n2++] = slot;
     }
@@ -159,8 +156,9 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         },
         [&](const LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            // a positive P2 while P1 is inside: a missed valley, searched densely one at a time
-            if (L.fallback(l) || (!(LaneSearch::at(L.g, l) < 0.0) && w.m1g < 0.0 && !inside(*w.s2, w.c1x, w.c1y))) {
+            // a positive P2 while P1 is inside (and, the pair not deep, egg 1 not inside egg 2): a
+            // missed valley, searched densely one at a time
+            if (L.fallback(l) || (!(LaneSearch::at(L.g, l) < 0.0) && w.m1g < 0.0)) {
                 one_at_a_time(slot);
                 return;
             }

@@ -16,10 +16,20 @@ namespace {
 
 
 // `samples` asking for starts spaced by arc length (in the other egg's
-// scaled frame: a twentieth of its size), however the boundary is
-// parametrised: the second look when an overlap is certain but hidden.
+// scaled frame), however the boundary is parametrised: a twentieth of its
+// size for the second look when an overlap is certain but hidden
+// (kDenseSamples), a quarter for the check of deep pairs (kDeepSamples),
+// whose valleys are as wide as the other egg.
 constexpr int kDenseSamples = -1;
+constexpr int kDeepSamples = -2;
+inline bool by_arc_length(int samples) { return samples == kDenseSamples || samples == kDeepSamples; }
 
+
+// A dense search replaces a local one only when clearly lower: equal valleys
+// (a minimum that is not unique) keep the local result, and its bits.
+inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
+    return dense.g < local.g - 1e-9 * (1.0 + std::fabs(local.g));
+}
 
 // The GP method for one pair, whatever solves the two 1-D searches.
 // search1(hint, hx, hy, ux, uy, goal, samples) gives P1 (in egg 2's frame)
@@ -28,33 +38,38 @@ constexpr int kDenseSamples = -1;
 // (hx, hy), when hint is set, a point of that frame near which the answer is
 // expected (P1 for search 2, P2 for search 1), and samples a number of
 // sampled starts the search must use at least.
-// Touching: f2(P1) < 0, or egg 2 inside egg 1 (its centre is inside and the
-// boundaries do not cross): every case of CONTRACT.md, the same set included,
-// with one search on a near miss.  For `hard` pairs (elongated, or K > 0.9,
-// whose potentials have several valleys) a near miss is confirmed by the
-// second search, and P1 searched again from P2 and a dense sampling if that
-// one finds an overlap (the overlap is then certain, P1 hides in a narrow
-// valley: a rare case, allowed to cost).
+// Touching: f2(P1) < 0, or one egg inside the other (a mass centre inside):
+// every case of docs/definitions.md, the same set included, with one search
+// on a near miss.  For `hard` pairs (elongated, or K > 0.9, whose potentials
+// have several valleys) a near miss is confirmed by the second search, and
+// P1 searched again from P2 and a dense sampling if that one finds an overlap
+// (the overlap is then certain, P1 hides in a narrow valley: a rare case,
+// allowed to cost).  `local` says the searches can stop in a local minimum
+// (Newton; GSL's grid is global): then deep pairs (query.hpp) have
+// their verdict confirmed by a dense search and their particular points
+// checked by dense searches.
 template <class Search1, class Search2>
 GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21, Level level,
-                  bool hard, Search1 search1, Search2 search2) {
+                  bool hard, bool local, Search1 search1, Search2 search2) {
     double c2x, c2y, c1x, c1y;
     T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
     T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
-    const bool c2_in_1 = inside(s1, c2x, c2y);
+    const double near21 = nearness(s1, c2x, c2y), near12 = nearness(s2, c1x, c1y);
+    const bool centre_in = near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
+    const bool deep = local && min2(near21, near12) < kDeepNearness;
     const double u1x = c2x - s1.xc, u1y = c2y, u2x = c1x - s2.xc, u2y = c1y;
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
     r.converged = true;
-    if (level == Level::kTouching && c2_in_1) {
+    if (level == Level::kTouching && centre_in) {
         r.touching = true;  // a mass centre inside the other egg: certain, no search
         return r;
     }
     Minimum m1 = search1(false, 0.0, 0.0, u1x, u1y, goal, 0);
     r.evaluations = m1.evaluations;
     r.converged = m1.converged;
-    r.touching = m1.g < 0.0 || c2_in_1;
-    if (!r.touching && hard) {
+    r.touching = m1.g < 0.0 || centre_in;
+    if (!r.touching && (hard || deep)) {
         const Minimum m2 = search2(false, 0.0, 0.0, u2x, u2y, goal, 0);
         r.evaluations += m2.evaluations;
         if (m2.g < 0.0) {  // the first search missed the overlap
@@ -64,20 +79,35 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
             r.evaluations += again.evaluations;
             if (again.g < m1.g) m1 = again;
             r.converged = m1.converged && m2.converged;
+        } else if (deep) {  // both missed: a dense search decides (the boundaries cross or not)
+            const Minimum again = search1(false, 0.0, 0.0, u1x, u1y, goal, kDeepSamples);
+            r.evaluations += again.evaluations;
+            if (again.g < m1.g) m1 = again;
+            r.touching = m1.g < 0.0;
+            if (level == Level::kTouching) return r;
+            r.converged = m1.converged;
         }
     }
     if (!r.touching || level == Level::kTouching) return r;
+    if (deep) {  // P1 may sit in a local valley
+        const Minimum again = search1(false, 0.0, 0.0, u1x, u1y, goal, kDeepSamples);
+        r.evaluations += again.evaluations;
+        if (clearly_lower(again, m1)) m1 = again;
+        r.converged = r.converged && m1.converged;
+    }
     r.p1x = m1.X;
     r.p1y = m1.Y;
     Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
     r.evaluations += m2.evaluations;
     // Egg 1's boundary enters egg 2; unless egg 1 lies inside egg 2 the
     // boundaries cross, and egg 2's enters egg 1 as well: a positive P2 then
-    // means a missed valley, searched for densely (rare).
-    if (!(m2.g < 0.0) && m1.g < 0.0 && !inside(s2, c1x, c1y)) {
-        const Minimum again = search2(true, m1.X, m1.Y, u2x, u2y, goal, kDenseSamples);
+    // means a missed valley, searched for densely (rare).  Deep pairs search
+    // densely anyway.
+    const bool missed = !(m2.g < 0.0) && m1.g < 0.0 && !(near12 < 0.0);
+    if (missed || deep) {
+        const Minimum again = search2(true, m1.X, m1.Y, u2x, u2y, goal, missed ? kDenseSamples : kDeepSamples);
         r.evaluations += again.evaluations;
-        if (again.g < m2.g) m2 = again;
+        if (missed ? again.g < m2.g : clearly_lower(again, m2)) m2 = again;
     }
     r.converged = r.converged && m2.converged;
     T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
@@ -92,9 +122,20 @@ struct AlongBoundary {
     void point(double c, double s, double *X, double *Y) const { point_along<EggA>(M, c, s, X, Y); }
     template <class P>
     bool suspicious(const P &m) const { return EggB && on_ghost_line(M.KB, m.X); }
+    double ghost_line_K() const { return EggB ? M.KB : 0.0; }
     // half-width in t of A's blunt face and its rounded edges, where sampling
     // needs to be denser than uniform (K > 0.9), else 0
     double blunt_face_width() const { return EggA && M.KA > 0.9 ? 4.0 * std::sqrt(2.0 * M.qA) : 0.0; }
+};
+
+// The same objective without the stop at a ghost line.
+template <class Obj>
+struct GhostLineKept {
+    const Obj &obj;
+    EGG_INLINE PotentialAlong operator()(double c, double s) const { return obj(c, s); }
+    void point(double c, double s, double *X, double *Y) const { obj.point(c, s, X, Y); }
+    template <class P>
+    bool suspicious(const P &) const { return false; }
 };
 
 // A candidate start of the Newton search.
@@ -102,6 +143,40 @@ struct Start {
     PotentialAlong e;
     double c, s;
 };
+
+// A valley of a dense search at egg B's ghost line, where the searches stop
+// early to try other starts, searched to its bottom: a minimum just off the
+// line, or the clamped potential's kink on it (where Newton cannot converge:
+// there the point where A's boundary crosses the line, 1 + K_B xi = 0, by
+// Newton on xi).
+template <class Obj>
+Minimum ghost_bottom(const Obj &along, Minimum m, const Settings &set, Goal goal) {
+    if (!along.suspicious(m)) return m;
+    const GhostLineKept<Obj> plain{along};
+    Minimum p = newton_minimize(plain, along(m.c, m.s), m.c, m.s, set.tol, set.max_iter, goal);
+    m.evaluations += p.evaluations + 1;
+    if (p.converged) {
+        if (p.g <= m.g) m = Minimum{p.c, p.s, p.g, p.X, p.Y, m.evaluations, true};
+        return m;
+    }
+    double c = p.c, s = p.s;
+    for (int i = 0; i < set.max_iter; ++i) {
+        const PotentialAlong e = along(c, s);
+        ++m.evaluations;
+        const double dL = along.ghost_line_K() * e.X1;
+        if (!(dL != 0.0)) break;
+        double d = -(1.0 + along.ghost_line_K() * e.X) / dL;
+        d = std::fabs(d) > 0.1 ? std::copysign(0.1, d) : d;
+        rotate(&c, &s, d);
+        if (std::fabs(d) < set.tol) {
+            const PotentialAlong k = along(c, s);
+            ++m.evaluations;
+            if (k.g <= m.g) m = Minimum{c, s, k.g, k.X, k.Y, m.evaluations, true};
+            break;
+        }
+    }
+    return m;
+}
 
 // Newton from the best of: two cheap starts, given as directions (x, y) ~
 // (cos t, sin t), and `samples` evenly spaced boundary points (elongated or
@@ -113,17 +188,15 @@ template <class Obj>
 Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, int samples, const Settings &set,
                     Goal goal) {
     Start first{}, second{};  // the best start, and the best one off the ghost lines otherwise
-    auto add = [&](double c, double s) {
-        const Start st{obj(c, s), c, s};
-        const double speed = norm2(st.e.X1, st.e.Y1);
+    auto consider = [&](const Start &st) {
         if (st.e.g < first.e.g) {
             if (!obj.suspicious(first.e)) second = first;
             first = st;
         } else if (st.e.g < second.e.g && !obj.suspicious(st.e)) {
             second = st;
         }
-        return speed;
     };
+    auto add = [&](double c, double s) { consider(Start{obj(c, s), c, s}); };
     // n samples from t0 on, h apart
     auto sample_arc = [&](int n, double t0, double h) {
         const double ch = std::cos(h), sh = std::sin(h);
@@ -142,11 +215,32 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
         const double w = obj.blunt_face_width();
         if (w > 0.0) sample_arc(17, 3.14159265358979323846 - w, w / 8.0);
     };
-    auto add_dense = [&]() {
+    // (dense: the lowest sampled valleys other than the best sample's, each
+    // searched after the main search, for pairs with valleys of near depth)
+    constexpr int kValleys = 3;
+    Start valley[kValleys];
+    int nvalleys = 0;
+    auto add_dense = [&](double spacing) {
         double sc = 1.0, ss = 0.0, t = 0.0;
+        Start before{}, last{};  // the two samples before this one
+        before.e.g = last.e.g = HUGE_VAL;
         for (int i = 0; i < 4096 && t < 6.28318530717958647692; ++i) {
-            const double speed = add(sc, ss);
-            const double h = speed > 0.0 ? min2(max2(0.05 / speed, 2e-4), 0.05) : 0.05;
+            const Start now{obj(sc, ss), sc, ss};
+            consider(now);
+            const double speed = norm2(now.e.X1, now.e.Y1);
+            if (last.e.g < before.e.g && last.e.g <= now.e.g) {
+                // a sampled valley: keep the kValleys lowest, lowest first
+                int k = nvalleys < kValleys ? nvalleys++ : kValleys;
+                while (k > 0 && last.e.g < valley[k - 1].e.g) {
+                    if (k < kValleys) valley[k] = valley[k - 1];
+                    --k;
+                }
+                if (k < kValleys) valley[k] = last;
+            }
+            before = last;
+            last = now;
+            // (at least 2 pi / 4000: the 4096 samples cover the whole boundary)
+            const double h = speed > 0.0 ? min2(max2(spacing / speed, 1.5708e-3), 0.05) : 0.05;
             const double ch = std::cos(h), sh = std::sin(h), c0 = sc;
             sc = c0 * ch - ss * sh;
             ss = ss * ch + c0 * sh;
@@ -164,20 +258,33 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     if (!(first.e.g < 0.0 || near_minimum(first.e)) || samples != 0) {
         unit(x2, y2, &c, &s);
         if (c != first.c || s != first.s) add(c, s);
-        if (samples == kDenseSamples) add_dense();
+        if (by_arc_length(samples)) add_dense(samples == kDenseSamples ? 0.05 : 0.25);
         else if (samples > 0) add_samples(samples);
     }
-    Minimum m = newton_minimize(obj, first.e, first.c, first.s, set.tol, set.max_iter, goal);
-    if (m.converged && !obj.suspicious(m)) return m;
-    first.e.g = -HUGE_VAL;              // used: only `second` takes new starts now
-    if (samples < 32) add_samples(32);  // the second look: more starts
-    if (!(second.e.g < HUGE_VAL)) return m;
-    Minimum m2 = newton_minimize(obj, second.e, second.c, second.s, set.tol, set.max_iter, goal);
-    m2.evaluations += m.evaluations;
-    // A search that stopped on a ghost line has a minimum >= 1/K^2 - 1 > 0
-    // there; its exact place does not matter (no contact comes from it).
-    if (m2.g < m.g || (!m.converged && m2.converged && m2.g <= m.g)) return m2;
-    m.evaluations = m2.evaluations;
+    auto best_start = [&]() {
+        Minimum m = newton_minimize(obj, first.e, first.c, first.s, set.tol, set.max_iter, goal);
+        if (m.converged && !obj.suspicious(m)) return m;
+        first.e.g = -HUGE_VAL;              // used: only `second` takes new starts now
+        if (samples < 32) add_samples(32);  // the second look: more starts
+        if (!(second.e.g < HUGE_VAL)) return m;
+        Minimum m2 = newton_minimize(obj, second.e, second.c, second.s, set.tol, set.max_iter, goal);
+        m2.evaluations += m.evaluations;
+        // A search that stopped on a ghost line has a minimum >= 1/K^2 - 1 > 0
+        // there; its exact place does not matter (no contact comes from it).
+        if (m2.g < m.g || (!m.converged && m2.converged && m2.g <= m.g)) return m2;
+        m.evaluations = m2.evaluations;
+        return m;
+    };
+    Minimum m = best_start();
+    if (!by_arc_length(samples)) return m;
+    m = ghost_bottom(obj, m, set, goal);
+    for (int k = 0; k < nvalleys; ++k) {
+        Minimum v = newton_minimize(obj, valley[k].e, valley[k].c, valley[k].s, set.tol, set.max_iter, goal);
+        v = ghost_bottom(obj, v, set, goal);
+        v.evaluations += m.evaluations;
+        m.evaluations = v.evaluations;
+        if (v.converged && clearly_lower(v, m)) m = v;
+    }
     return m;
 }
 
@@ -197,7 +304,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     // back in its plain frame.)
     auto starts = [&](const egg_shape &A, const egg_shape &B, const auto &along, bool hint, double hx, double hy,
                       double ux, double uy, Goal goal, int at_least) {
-        const int n = at_least == kDenseSamples ? kDenseSamples : (samples > at_least ? samples : at_least);
+        const int n = by_arc_length(at_least) ? at_least : (samples > at_least ? samples : at_least);
         Minimum m;
         if (hint) {
             const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
@@ -215,7 +322,7 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal, int at_least) {
         return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal, at_least);
     };
-    return gp_solve(s1, s2, T12, T21, level, samples > 0, search1, search2);
+    return gp_solve(s1, s2, T12, T21, level, samples > 0, true, search1, search2);
 }
 
 // Two circles: the particular points lie on the line of centres.
@@ -289,7 +396,7 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     auto search2 = [&](bool, double, double, double, double, Goal, int) {
         return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter);
     };
-    return gp_solve(s1, s2, T12, T21, level, false, search1, search2);
+    return gp_solve(s1, s2, T12, T21, level, false, false, search1, search2);
 }
 
 
@@ -433,6 +540,12 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 
 namespace {
 
+EGG_COLD int wall_unformable(egg_contact *out) {
+    *out = egg_contact{};
+    out->status = EGG_EINVAL;
+    return EGG_EINVAL;
+}
+
 template <bool IsEgg>
 Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const Settings &set) {
     const WallHeight<IsEgg> h{s, vx, vy, w0};
@@ -451,7 +564,11 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
     const double nmax = max2(std::fabs(normal[0]), std::fabs(normal[1]));
     double nx, ny;
     unit(normal[0] / nmax, normal[1] / nmax, &nx, &ny);
-    const double height = nx * (q.x - origin[0]) + ny * (q.y - origin[1]);  // of the mass centre
+    // differences of coordinates near the largest doubles overflow: no
+    // answer can be formed (EGG_EINVAL), rather than an Inf one
+    const double dx = q.x - origin[0], dy = q.y - origin[1];
+    const double height = nx * dx + ny * dy;  // of the mass centre
+    if (!std::isfinite(height)) return wall_unformable(out);
     if (height > s.rcheck) return EGG_OK;  // clear of the wall
     double c, sn;
     sincos_angle(q.theta, &c, &sn);
@@ -487,6 +604,10 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
     out->point[1] = out->p1[1] + 0.5 * out->overlap * ny;
     out->normal[0] = 0.0 - nx;  // (0.0 - x, not -x: no negative zero)
     out->normal[1] = 0.0 - ny;
+    // a pose within reach of the largest doubles: its points may overflow
+    if (!(std::isfinite(out->p1[0]) && std::isfinite(out->p1[1]) && std::isfinite(out->p2[0]) &&
+          std::isfinite(out->p2[1]) && std::isfinite(out->point[0]) && std::isfinite(out->point[1])))
+        return wall_unformable(out);
     return status;
 }
 

@@ -85,6 +85,26 @@ inline int start_samples(const egg_shape &A, const egg_shape &B) {
     return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
 }
 
+// How near a point of sh's frame is to the egg, for the test of deep pairs:
+// the potential, but with the factor 1 + kx held at its least value on the
+// egg, 1 - K, behind the blunt end, so that it grows with |y| there instead
+// of opening into the ghost zones.  Below 0 exactly at the interior points
+// (docs/definitions.md); equal to the potential wherever x >= -a.
+inline double nearness(const egg_shape &sh, double x, double y) {
+    const double L = max2(1.0 + sh.K_over_a * x, 1.0 - sh.K);
+    return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
+}
+
+// A pair is deep when a mass centre lies inside the other egg or near it
+// (nearness below kDeepNearness: within about 1.2 of its radii).  Only there
+// can the potential along a boundary hold several valleys that the cheap
+// starts cannot tell apart.  Light and moderate overlaps of comparable eggs
+// rarely come this close (3 at first touch for equal circles); a small egg
+// at a large one's side, or the tip of an elongated egg at another's flank,
+// does: it pays for the dense check, and keeps its bits unless that finds a
+// lower valley.
+constexpr double kDeepNearness = 0.5;
+
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
 // by anything): both minima are 0 and the particular points are anywhere.
 inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {

@@ -34,6 +34,7 @@ egg_cmocka_test(test_solvers GSL::gsl Threads::Threads)
 egg_cmocka_test(test_properties)
 egg_cmocka_test(test_batch)
 egg_cmocka_test(test_penetration)
+egg_cmocka_test(test_deep)
 
 # The public header is plain C89 and also C++.
 add_library(test_header_c89 OBJECT header_c89.c)

@@ -138,9 +138,45 @@ static void test_bad_input(void **state) {
     assert_int_equal(c.touching, 1);
 }
 
+/* Finite inputs whose differences overflow (found by a hostile stress): a
+   clear status, never EGG_OK with an Inf field; and a sweep of poses and
+   walls near the largest doubles: every EGG_OK answer finite. */
+static void test_overflowing_coordinates(void **state) {
+    egg_shape s;
+    egg_contact c;
+    const egg_pose q1 = {2.28e-05, -1e308, 1e-308}, q2 = {1e308, -1e308, 4.4e-09};
+    const double o1[2] = {3.07e-05, 1e308}, n1[2] = {-1e308, 1}, o2[2] = {-13761, 1e308}, n2[2] = {3393, 1};
+    const double big[] = {-1.7e308, -1e308, -1e300, -1.0, 0.0, 1.0, 1e300, 1e308, 1.7e308};
+    size_t i, j, k, l, ok = 0, refused = 0;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s, 1, 1, 0), EGG_OK);
+    assert_int_equal(egg_wall_query(&s, &q1, o1, n1, NULL, &c), EGG_EINVAL);
+    assert_int_equal(c.status, EGG_EINVAL);
+    assert_int_equal(c.touching, 0);
+    assert_int_equal(egg_wall_query(&s, &q2, o2, n2, NULL, &c), EGG_EINVAL);
+    assert_non_null(strstr(egg_strerror(EGG_EINVAL), "overflow"));
+    for (i = 0; i < sizeof big / sizeof big[0]; ++i)
+        for (j = 0; j < sizeof big / sizeof big[0]; ++j)
+            for (k = 0; k < sizeof big / sizeof big[0]; ++k)
+                for (l = 0; l < 4; ++l) {
+                    const egg_pose q = {big[i], big[j], 0.3 * (double)l};
+                    const double o[2] = {big[k], big[(k + l) % 9]}, n[2] = {l == 0 ? 1.0 : big[j], 1.0};
+                    const int st = egg_wall_query(&s, &q, o, n, NULL, &c);
+                    if (st == EGG_OK) {
+                        ++ok;
+                        assert_true(all_finite(&c));
+                    } else {
+                        ++refused;
+                        assert_int_equal(st, EGG_EINVAL);
+                    }
+                }
+    print_message("walls near the largest doubles: %zu answered (all finite), %zu refused\n", ok, refused);
+}
+
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_overflowing_coordinates),
         cmocka_unit_test(test_exact_cases),
         cmocka_unit_test(test_against_reference),
     };
