@@ -59,7 +59,13 @@ target_include_directories(eggcontact_objects PUBLIC
 # library never reads errno, so sqrt compiles to one instruction;
 # -ffp-contract=off: no fused multiply-add, so every CPU (and both clones of
 # the hot path, src/query.hpp) gives the same bits.
+# -Wno-psabi (GCC): the lock-step lanes (src/lanes.hpp) are 32-byte vectors
+# passed between inlined functions inside the library; GCC's note that their
+# ABI changed in GCC 4.6 concerns no interface of ours.
 set(EGG_PRIVATE_FLAGS -fno-exceptions -fno-rtti -fno-math-errno -ffp-contract=off -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND EGG_PRIVATE_FLAGS -Wno-psabi)
+endif()
 target_compile_options(eggcontact_objects PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${EGG_PRIVATE_FLAGS}>
   # debug information changes no code; abidw/abidiff read the types from it
   -g)

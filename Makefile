@@ -44,6 +44,11 @@ GSL_LIBS := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -
 # the hot path, src/query.hpp) gives the same bits.
 EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-exceptions -fno-rtti -ffp-contract=off \
                 -fno-math-errno -Wall -Wextra -Iinclude $(GSL_CFLAGS)
+# GCC notes that 32-byte vector arguments (the lock-step lanes, src/lanes.hpp,
+# inlined inside the library) changed ABI in GCC 4.6: no interface of ours
+ifneq ($(shell $(CXX) --version 2>/dev/null | grep -c -i clang),1)
+EGG_CXXFLAGS += -Wno-psabi
+endif
 
 # OpenMP: threads in egg_batch_contacts (make OPENMP= builds without)
 OPENMP ?= -fopenmp

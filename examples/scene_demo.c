@@ -325,9 +325,10 @@ int main(int argc, char **argv) {
                 e += 0.5 * p[k].mass * (p[k].vx * p[k].vx + p[k].vy * p[k].vy) + 0.5 * p[k].inertia * p[k].w * p[k].w;
             if (e > peak) peak = e;
         }
-        /* semi-implicit Euler, with the drag (implicit) */
+        /* semi-implicit Euler, with the drag (implicit); over the last half
+           of the run the drag grows twentyfold, bringing the pile to rest */
         for (k = 0; k < set.n; ++k) {
-            const double slow = 1.0 / (1.0 + drag * dt);
+            const double slow = 1.0 / (1.0 + (2 * step < set.steps ? drag : 20.0 * drag) * dt);
             p[k].vx = (p[k].vx + dt * p[k].fx / p[k].mass) * slow;
             p[k].vy = (p[k].vy + dt * p[k].fy / p[k].mass) * slow;
             p[k].w = (p[k].w + dt * p[k].torque / p[k].inertia) * slow;
