@@ -280,7 +280,7 @@ typedef struct ccd_egg {
 } ccd_egg;
 
 /* the boundary point farthest along the local direction (ux, uy): Newton on
-   t from the ellipse's, with the boundary's closed forms (NOTES.md) */
+   t from the ellipse's, with the boundary's closed forms (docs/definitions.md) */
 static void egg_support_local(const egg_shape *s, double ux, double uy, double *x, double *y) {
     double t = atan2(s->b * uy, s->a * ux);
     int it;

@@ -5,7 +5,7 @@
  * (K = 0: an ellipse).  Contacts follow the geometric potential (GP) method
  * of Zhou, Huang, Ng and Ma (2017).  Every definition used below (pose,
  * particular points, overlap, normal) is that of the public contract
- * (CONTRACT.md); the README summarises it.
+ * (docs/definitions.md); the README summarises it.
  *
  * Plain C89.  Every function is reentrant and thread-safe, never prints,
  * never aborts the host, and returns a status code (EGG_OK on success).

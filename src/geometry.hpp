@@ -1,6 +1,6 @@
 // Geometry of one egg in its local frame: the boundary curve and its
 // derivatives, the clamped potential, and the shape's derived data.
-// Formulas: ../shared/NOTES.md ("Boundary", "Ghost zones").
+// Formulas: docs/definitions.md ("The boundary and its derivatives", "The egg").
 #pragma once
 
 #include "eggcontact.h"
@@ -33,7 +33,7 @@ struct CurvePoint {
 };
 
 // y of the egg's boundary for b = `scale`, u = scale sin t / sqrt(D), and its
-// first two derivatives in t (NOTES.md: y' = b N / D^3/2), for K, q = 1 - K,
+// first two derivatives in t (docs/definitions.md: y' = b N / D^3/2), for K, q = 1 - K,
 // e = 1 + cos t given separately: callers that know t take e from the half
 // angle, which keeps D = q + K e accurate at the blunt end as K -> 1.  The
 // one place these formulas live (the boundary, the Newton evaluation).
@@ -88,14 +88,14 @@ inline CurvePoint curve_point(const egg_shape &sh, double c, double s) {
     return sh.kind == EGG_KIND_EGG ? curve_point<true>(sh, c, s) : curve_point<false>(sh, c, s);
 }
 
-// Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (NOTES.md): equal
+// Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (docs/definitions.md): equal
 // to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
 inline double potential(const egg_shape &sh, double x, double y) {
     const double L = max2(1.0 + sh.K_over_a * x, 0.0);
     return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
 }
 
-// Interior test of CONTRACT.md: f < 0 and 1 + kx > 0.
+// Interior test (docs/definitions.md): f < 0 and 1 + kx > 0.
 inline bool inside(const egg_shape &sh, double x, double y) {
     return 1.0 + sh.K_over_a * x > 0.0 && potential(sh, x, y) < 0.0;
 }
@@ -119,7 +119,7 @@ MassIntegrals mass_integrals(double a, double b, double K);
 double bounding_radius(const egg_shape &sh);
 
 // The paper's widest point: xm = -K a / (1 + sqrt(1 - K^2)) (no cancellation
-// at small K) and bmax = b sqrt(2 / (1 + sqrt(1 - K^2))) (NOTES.md).
+// at small K) and bmax = b sqrt(2 / (1 + sqrt(1 - K^2))) (docs/definitions.md).
 inline double widest_x(double a, double K) { return -K * a / (1.0 + std::sqrt((1.0 - K) * (1.0 + K))); }
 inline double widest_halfwidth(double b, double K) {
     return b * std::sqrt(2.0 / (1.0 + std::sqrt((1.0 - K) * (1.0 + K))));

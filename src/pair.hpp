@@ -102,7 +102,7 @@ inline void point_along(const CurveMapT<T> &M, T c, T s, T *X, T *Y) {
 }
 
 // The hot function of the library: inlined into the Newton loop.  The
-// clamped potential (NOTES.md): in the ghost zone 1 + K xi <= 0 it is xi^2 - 1.
+// clamped potential (docs/definitions.md): in the ghost zone 1 + K xi <= 0 it is xi^2 - 1.
 template <bool EggA, bool EggB, class T>
 EGG_INLINE PotentialAlongT<T> potential_along(const CurveMapT<T> &M, T c, T s) {
     T u, u1, u2;  // y / b_A and its derivatives

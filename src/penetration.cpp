@@ -1,4 +1,4 @@
-// The true contact geometry (CONTRACT.md, "Penetration"): the minimum
+// The true contact geometry (docs/definitions.md, "The true depth"): the minimum
 // translation distance and the common normal.  In egg 2's frame, with the
 // unit direction n = (cos phi, sin phi) from egg 1 towards egg 2,
 //   s(phi) = h1(n) + h2(-n) - n.(c2 - c1) = n.(P1 - P2),

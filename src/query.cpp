@@ -410,7 +410,7 @@ GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T, Level l
 // The normal (in egg 2's frame, from 1 to 2) when P1 - P2 is below h_small,
 // where its direction drowns in rounding (the points are known to ~1e-16 of
 // the size).  Its limit as the overlap vanishes is a constant of the
-// configuration (NOTES.md), so take it from the same pair pushed to overlap
+// configuration (docs/definitions.md), so take it from the same pair pushed to overlap
 // h_small along the common normal: continuous at h_small, and within about
 // h_small/size rad of the limit below it.  Rare: kept off the hot path.
 EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const GpResult &r,

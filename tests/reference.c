@@ -7,7 +7,7 @@
 
 static long double sq(long double x) { return x * x; }
 
-/* Local boundary point of an egg at parameter t (CONTRACT.md). */
+/* Local boundary point of an egg at parameter t (docs/definitions.md). */
 static void ref_local_cs(const ref_egg *e, long double c, long double s, long double *x, long double *y) {
     *x = e->a * c;
     *y = e->b * s / sqrtl(1.0L + e->K * c);

@@ -1,7 +1,7 @@
 /* An independent reference for the tests: the contract's definitions
  * evaluated by brute force in long double (dense sampling of the boundary
  * parameter, every sampled local minimum refined by golden section).  It
- * shares no code with the library: only the formulas of CONTRACT.md. */
+ * shares no code with the library: only the formulas of docs/definitions.md. */
 #ifndef EGG_TEST_REFERENCE_H
 #define EGG_TEST_REFERENCE_H
 
@@ -30,7 +30,7 @@ void ref_gp(const ref_egg *e1, const ref_egg *e2, ref_contact *out);
 /* Egg against the half-plane {n . (p - o) < 0}: least n . (p - o) over the boundary. */
 long double ref_wall(const ref_egg *e, const double o[2], const double n[2], long double p1[2]);
 
-/* Minimum translation distance (CONTRACT.md "Penetration"): the least
+/* Minimum translation distance (docs/definitions.md, "The true depth"): the least
    s(n) = h1(n) + h2(-n) - n . (c2 - c1) over 512 directions, refined by
    golden section; n, and the support points (global). Positive iff touching. */
 long double ref_mtd(const ref_egg *e1, const ref_egg *e2, long double n[2], long double p1[2], long double p2[2]);

@@ -1,5 +1,5 @@
 /* Shapes: validation, and every metric against closed forms (K = 0), the
- * hypergeometric closed forms (NOTES.md) and independent long-double
+ * hypergeometric closed forms (docs/definitions.md) and independent long-double
  * integration and sampling (K > 0). */
 #include "common.h"
 
@@ -256,7 +256,7 @@ static void test_roundness(void **state) {
                 print_message("K %g a/b %g: roundness %.15g, reference %.15Lg\n", K, a / b, m.roundness, rmin / rin);
             worst = fmax(worst, rel(m.roundness, rmin / rin));
             assert_true(rel(m.roundness, rmin / rin) < 1e-8); /* the finite differences' accuracy */
-            /* NOTES.md: the pointed tip has curvature radius b^2/(a(1+K)) */
+            /* docs/definitions.md: the pointed tip has curvature radius b^2/(a(1+K)) */
             assert_true(rel(ref_curvature_radius(a, b, K, 0.0L), b * b / (a * (1 + K))) < 1e-8);
             assert_true(m.roundness <= b * b / (a * (1 + K)) / (double)rin * (1 + 1e-9)); /* the tip bounds it */
         }
