@@ -45,9 +45,9 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 // P1 searched again from P2 and a dense sampling if that one finds an overlap
 // (the overlap is then certain, P1 hides in a narrow valley: a rare case,
 // allowed to cost).  `local` says the searches can stop in a local minimum
-// (Newton; GSL's grid is global): then deep pairs (query.hpp) have
-// their verdict confirmed by a dense search and their particular points
-// checked by dense searches.
+// (Newton; GSL's grid is global): then deep pairs (query.hpp) have their
+// verdict confirmed by a sampled search, and the deepest their particular
+// points checked by sampled searches.
 template <class Search1, class Search2>
 GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21, Level level,
                   bool hard, bool local, Search1 search1, Search2 search2) {
@@ -56,7 +56,11 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
     T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
     const double near21 = nearness(s1, c2x, c2y), near12 = nearness(s2, c1x, c1y);
     const bool centre_in = near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
-    const bool deep = local && min2(near21, near12) < kDeepNearness;
+    // a verdict near a deep pair is confirmed (a near miss there may be a
+    // missed valley); particular points are checked where a mass centre is
+    // inside the other egg or nearer still (light overlaps hardly ever)
+    const double near = min2(near21, near12);
+    const bool deep = local && near < kDeepNearness, deep_points = local && near < kDeepPointsNearness;
     const double u1x = c2x - s1.xc, u1y = c2y, u2x = c1x - s2.xc, u2y = c1y;
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
@@ -79,22 +83,20 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
             r.evaluations += again.evaluations;
             if (again.g < m1.g) m1 = again;
             r.converged = m1.converged && m2.converged;
-        } else if (deep) {  // both missed: a dense search decides (the boundaries cross or not)
-            const Minimum again = search1(false, 0.0, 0.0, u1x, u1y, goal, kDeepSamples);
-            r.evaluations += again.evaluations;
-            if (again.g < m1.g) m1 = again;
-            r.touching = m1.g < 0.0;
-            if (level == Level::kTouching) return r;
-            r.converged = m1.converged;
         }
     }
-    if (!r.touching || level == Level::kTouching) return r;
-    if (deep) {  // P1 may sit in a local valley
+    // one sampled search for a deep pair: it decides a near miss that both
+    // searches saw (the boundaries cross or not), and checks a P1 that may
+    // sit in a local valley
+    const bool decide = deep && !r.touching, check = deep_points && r.touching && level == Level::kContact;
+    if (decide || check) {
         const Minimum again = search1(false, 0.0, 0.0, u1x, u1y, goal, kDeepSamples);
         r.evaluations += again.evaluations;
-        if (clearly_lower(again, m1)) m1 = again;
-        r.converged = r.converged && m1.converged;
+        if (decide ? again.g < m1.g : clearly_lower(again, m1)) m1 = again;
+        r.touching = r.touching || m1.g < 0.0;
+        r.converged = (decide || r.converged) && m1.converged;
     }
+    if (!r.touching || level == Level::kTouching) return r;
     r.p1x = m1.X;
     r.p1y = m1.Y;
     Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
@@ -104,7 +106,7 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
     // means a missed valley, searched for densely (rare).  Deep pairs search
     // densely anyway.
     const bool missed = !(m2.g < 0.0) && m1.g < 0.0 && !(near12 < 0.0);
-    if (missed || deep) {
+    if (missed || deep_points) {
         const Minimum again = search2(true, m1.X, m1.Y, u2x, u2y, goal, missed ? kDenseSamples : kDeepSamples);
         r.evaluations += again.evaluations;
         if (missed ? again.g < m2.g : clearly_lower(again, m2)) m2 = again;

@@ -104,6 +104,11 @@ inline double nearness(const egg_shape &sh, double x, double y) {
 // does: it pays for the dense check, and keeps its bits unless that finds a
 // lower valley.
 constexpr double kDeepNearness = 0.5;
+// ... and closer still (a tenth of the way from the boundary to the egg's
+// centre, about 1.08 of its radii), where the particular points are checked
+// too: a deep pair's verdict is what a near miss can get wrong, its points
+// what an overlap can.
+constexpr double kDeepPointsNearness = 0.15;
 
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
 // by anything): both minima are 0 and the particular points are anywhere.
