@@ -95,11 +95,6 @@ inline double potential(const egg_shape &sh, double x, double y) {
     return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
 }
 
-// Interior test (docs/definitions.md): f < 0 and 1 + kx > 0.
-inline bool inside(const egg_shape &sh, double x, double y) {
-    return 1.0 + sh.K_over_a * x > 0.0 && potential(sh, x, y) < 0.0;
-}
-
 // Fingerprint of the fields egg_shape_init sets; a shape whose check does not
 // match was not made (or was changed after being made) by egg_shape_init.
 unsigned int shape_fingerprint(const egg_shape &sh);
