@@ -1,7 +1,7 @@
 // The contacts of many candidate pairs.  Pairs are taken in chunks; in a
 // chunk, the pairs on the common path of the one-at-a-time query (Newton,
 // no sampled starts: every pair of shapes with a/b <= 3 and K <= 0.9 but two
-// circles, and not deep: query.hpp's kDeepNearness) have their particular-point searches run in lock-step
+// circles, and not deep: query.hpp's deep_pair) have their particular-point searches run in lock-step
 // (lockstep.hpp), kLanes at a time; every other pair, and every lane that
 // leaves the common path, goes through the one-at-a-time query.  Either way
 // a pair's contact is the one egg_contact_query (or egg_touching) gives, to
@@ -88,7 +88,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         double c2x, c2y, c1x, c1y;
         w.T21.apply(s2.xc, 0.0, &c2x, &c2y);
         w.f.T12.apply(s1.xc, 0.0, &c1x, &c1y);
-        if (min2(nearness(s1, c2x, c2y), nearness(s2, c1x, c1y)) < kDeepNearness) {  // deep (query.hpp)
+        if (deep_pair(nearness(s1, c2x, c2y), nearness(s2, c1x, c1y))) {  // (query.hpp)
             one_at_a_time(slot);
             continue;
         }

@@ -59,8 +59,8 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
     // a verdict near a deep pair is confirmed (a near miss there may be a
     // missed valley); particular points are checked where a mass centre is
     // inside the other egg or nearer still (light overlaps hardly ever)
-    const double near = min2(near21, near12);
-    const bool deep = local && near < kDeepNearness, deep_points = local && near < kDeepPointsNearness;
+    const bool deep = local && deep_pair(near21, near12);
+    const bool deep_points = local && min2(near21, near12) < kDeepPointsNearness;
     const double u1x = c2x - s1.xc, u1y = c2y, u2x = c1x - s2.xc, u2y = c1y;
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
@@ -161,13 +161,14 @@ Minimum ghost_bottom(const Obj &along, Minimum m, const Settings &set, Goal goal
         if (p.g <= m.g) m = Minimum{p.c, p.s, p.g, p.X, p.Y, m.evaluations, true};
         return m;
     }
+    const double KB = along.ghost_line_K();
     double c = p.c, s = p.s;
     for (int i = 0; i < set.max_iter; ++i) {
         const PotentialAlong e = along(c, s);
         ++m.evaluations;
-        const double dL = along.ghost_line_K() * e.X1;
+        const double dL = KB * e.X1;
         if (!(dL != 0.0)) break;
-        double d = -(1.0 + along.ghost_line_K() * e.X) / dL;
+        double d = -(1.0 + KB * e.X) / dL;
         d = std::fabs(d) > 0.1 ? std::copysign(0.1, d) : d;
         rotate(&c, &s, d);
         if (std::fabs(d) < set.tol) {

@@ -101,14 +101,16 @@ inline double nearness(const egg_shape &sh, double x, double y) {
 // starts cannot tell apart.  Light and moderate overlaps of comparable eggs
 // rarely come this close (3 at first touch for equal circles); a small egg
 // at a large one's side, or the tip of an elongated egg at another's flank,
-// does: it pays for the dense check, and keeps its bits unless that finds a
-// lower valley.
+// does: a near miss there pays for a second search.
 constexpr double kDeepNearness = 0.5;
-// ... and closer still (a tenth of the way from the boundary to the egg's
-// centre, about 1.08 of its radii), where the particular points are checked
-// too: a deep pair's verdict is what a near miss can get wrong, its points
-// what an overlap can.
+// ... and closer still (within about 1.07 of its radii, a centre inside
+// included), where the particular points are checked too: a deep pair's
+// verdict is what a near miss can get wrong, its points what an overlap can.
 constexpr double kDeepPointsNearness = 0.15;
+
+// The pair is deep (near21: egg 2's mass centre's nearness to egg 1, near12
+// the reverse): the one test of the pair query and the batch.
+inline bool deep_pair(double near21, double near12) { return min2(near21, near12) < kDeepNearness; }
 
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
 // by anything): both minima are 0 and the particular points are anywhere.

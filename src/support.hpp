@@ -27,7 +27,7 @@ struct WallHeight {
     }
     template <class P>
     bool suspicious(const P &) const { return false; }
-    double ghost_line_K() const { return 0.0; }
+    double ghost_line_K() const { return 0.0; }  // (no ghost line: ghost_bottom never acts)
     double blunt_face_width() const { return 0.0; }
 };
 
