@@ -1,10 +1,12 @@
 # eggcontact: the short commands.
 #
 #   make demo      install missing Debian packages, build and run the demo
+#   make host-demo the LIGGGHTS host: eggs settling in a box on 2 MPI ranks
 #   make test      install missing Debian packages, build with CMake, run CTest
 #   make bench     the benchmarks: every call's cost, scenes, the GP contact against
 #                  the true depth, and the speed-accuracy trade against the alternatives
 #                  (tables, build/*.csv and build/*.svg)
+#   make host-bench  the LIGGGHTS host's scaling (1e4, 1e5 eggs; 1, 2 ranks)
 #   make lib       static and shared library with only a compiler, GSL and make
 #   make examples  the C examples, against the plain-make library
 #   make install   PREFIX=/usr/local (DESTDIR is honoured)
@@ -68,7 +70,7 @@ STATIC := $(BUILD)/lib/libeggcontact.a
 SONAME := libeggcontact.so.$(VERSION_MAJOR)
 SHARED := $(BUILD)/lib/libeggcontact.so.$(VERSION)
 
-.PHONY: all lib examples demo test bench install clean deps sanitize fuzz
+.PHONY: all lib examples demo host-demo host-bench test bench install clean deps sanitize fuzz
 .DELETE_ON_ERROR:
 
 all: lib
@@ -116,6 +118,19 @@ DEMO_ARGS ?=
 demo: deps
 	@$(MAKE) --no-print-directory examples
 	$(BUILD)/examples/scene_demo --svg $(BUILD)/scene.svg $(DEMO_ARGS)
+
+# the LIGGGHTS host (liggghts/): the settling example on 2 MPI ranks
+host-demo: deps
+	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(CMAKE_BUILD) -j 2 --target liggghts-egg egg-svg
+	sh liggghts/host-demo $(CMAKE_BUILD)
+
+# the host's scaling: steps per second for 1e4 and 1e5 eggs on 1 and 2 ranks,
+# and the same number of circles with LIGGGHTS' own granular model
+host-bench: deps
+	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(CMAKE_BUILD) -j 2 --target liggghts-egg
+	sh liggghts/host-bench $(CMAKE_BUILD)
 
 test: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release

@@ -88,3 +88,15 @@ add_test(NAME exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/
 add_test(NAME abi_baseline COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/abi.sh $<TARGET_FILE:eggcontact>
                                       ${PROJECT_SOURCE_DIR})
 set_tests_properties(abi_baseline PROPERTIES SKIP_RETURN_CODE 77)
+
+# The LIGGGHTS host (liggghts/): its tests where it is built, else each
+# reports skipped with the reason.
+set(EGG_HOST_TESTS host_circles_match_gran host_ranks_agree host_matches_library host_bad_input)
+if(EGG_HOST_BUILT)
+  add_subdirectory(host)
+else()
+  foreach(_t ${EGG_HOST_TESTS})
+    add_test(NAME ${_t} COMMAND sh -c "echo 'skipped: the LIGGGHTS host is not built (apt-get install liggghts libliggghts-dev openmpi-bin libopenmpi-dev)'; exit 77")
+    set_tests_properties(${_t} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()

@@ -1,0 +1,124 @@
+// fix nve/egg: velocity Verlet for eggs in the plane, the scheme of
+// LIGGGHTS' nve/sphere with each type's own rotational inertia, and the
+// angle of the pointed end integrated with the angular velocity.
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "egg_styles.hpp"
+#include "error.h"
+#include "force.h"
+#include "update.h"
+
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::FixConst;
+
+namespace egg_host {
+
+// fix ID group nve/egg [density RHO]
+FixNVEEgg::FixNVEEgg(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
+{
+    time_integrate = 1;
+    vector_flag = 1;
+    size_vector = 2;
+    global_freq = 1;
+    extvector = 0;
+    for (int iarg = 3; iarg < narg; iarg += 2) {
+        if (std::strcmp(arg[iarg], "density") == 0 && iarg + 1 < narg) {
+            char *end = nullptr;
+            density_ = std::strtod(arg[iarg + 1], &end);
+            if (end == arg[iarg + 1] || *end != '\0' || !(density_ > 0.0) || !std::isfinite(density_))
+                error->all(FLERR, "fix nve/egg: density must be a positive number (mass per area)");
+        } else {
+            const std::string msg = std::string("fix nve/egg: unknown keyword '") + arg[iarg] + "' (density RHO)";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+    if (!atom->sphere_flag) error->all(FLERR, "fix nve/egg needs atom_style sphere");
+}
+
+int FixNVEEgg::setmask() { return INITIAL_INTEGRATE | FINAL_INTEGRATE; }
+
+void FixNVEEgg::init()
+{
+    dtv_ = update->dt;
+    dtf_ = 0.5 * update->dt * force->ftm2v;
+    pair_ = find_pair_egg(lmp, "fix nve/egg");
+    const int ntypes = atom->ntypes;
+    inertia_per_mass_.resize(ntypes);
+    for (int t = 1; t <= ntypes; t++) inertia_per_mass_[t - 1] = pair_->metrics(t).J / pair_->metrics(t).area;
+    // the mass of a uniform egg; and the atom radius its bounding radius,
+    // which is what LIGGGHTS' own tools (time-step checks, dumps) read
+    double *rmass = atom->rmass, *radius = atom->radius;
+    const int *type = atom->type, *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; i++)
+        if (mask[i] & groupbit) {
+            if (density_ > 0.0) rmass[i] = density_ * pair_->metrics(type[i]).area;
+            radius[i] = pair_->shape(type[i]).rbound;
+            if (!(rmass[i] > 0.0)) error->one(FLERR, "fix nve/egg: an egg has no mass (give density RHO or set mass)");
+        }
+}
+
+void FixNVEEgg::initial_integrate(int)
+{
+    double **x = atom->x, **v = atom->v, **f = atom->f;
+    double **omega = atom->omega, **torque = atom->torque;
+    const double *rmass = atom->rmass;
+    const int *type = atom->type, *mask = atom->mask;
+    double *theta = pair_->theta();
+    const int nlocal = atom->nlocal;
+    for (int i = 0; i < nlocal; i++) {
+        if (!(mask[i] & groupbit)) continue;
+        const double dtfm = dtf_ / rmass[i];
+        v[i][0] += dtfm * f[i][0];
+        v[i][1] += dtfm * f[i][1];
+        x[i][0] += dtv_ * v[i][0];
+        x[i][1] += dtv_ * v[i][1];
+        omega[i][2] += dtfm / inertia_per_mass_[type[i] - 1] * torque[i][2];
+        // kept in [-pi, pi]: an angle that grows loses its last digits
+        double t = theta[i] + dtv_ * omega[i][2];
+        if (t > M_PI) t -= 2.0 * M_PI;
+        else if (t < -M_PI) t += 2.0 * M_PI;
+        theta[i] = t;
+    }
+}
+
+void FixNVEEgg::final_integrate()
+{
+    double **v = atom->v, **f = atom->f;
+    double **omega = atom->omega, **torque = atom->torque;
+    const double *rmass = atom->rmass;
+    const int *type = atom->type, *mask = atom->mask;
+    const int nlocal = atom->nlocal;
+    for (int i = 0; i < nlocal; i++) {
+        if (!(mask[i] & groupbit)) continue;
+        const double dtfm = dtf_ / rmass[i];
+        v[i][0] += dtfm * f[i][0];
+        v[i][1] += dtfm * f[i][1];
+        omega[i][2] += dtfm / inertia_per_mass_[type[i] - 1] * torque[i][2];
+    }
+}
+
+}  // namespace egg_host
+
+namespace egg_host {
+
+double FixNVEEgg::compute_vector(int n)
+{
+    if (n == 0) {
+        const double mine = pair_->contact_count();
+        double all = 0.0;
+        MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+        return all;
+    }
+    const double mine = pair_->largest_overlap();
+    double all = 0.0;
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    return all;
+}
+
+}  // namespace egg_host

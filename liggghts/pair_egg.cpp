@@ -1,0 +1,342 @@
+// pair_style egg: contacts between eggs on LIGGGHTS' neighbour list, through
+// egg_batch_contacts, and the force law of force_law.hpp.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "egg_styles.hpp"
+#include "error.h"
+#include "fix_property_atom.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace egg_host {
+
+namespace {
+
+double positive_number(Error *error, const char *style, const char *key, const char *text, bool zero_ok)
+{
+    char *end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(v) || v < 0.0 || (!zero_ok && v == 0.0)) {
+        const std::string msg = std::string(style) + ": " + key + " must be a " +
+                                (zero_ok ? "non-negative" : "positive") + " number, not '" + text + "'";
+        error->all(FLERR, msg.c_str());
+    }
+    return v;
+}
+
+}  // namespace
+
+PairEgg::PairEgg(LAMMPS *lmp) : Pair(lmp)
+{
+    single_enable = 0;
+    no_virial_fdotr_compute = 1;
+    egg_options_default(&options_);
+}
+
+PairEgg::~PairEgg()
+{
+    if (allocated) {
+        memory->destroy(setflag);
+        memory->destroy(cutsq);
+    }
+}
+
+void PairEgg::allocate()
+{
+    allocated = 1;
+    const int n = atom->ntypes;
+    memory->create(setflag, n + 1, n + 1, "pair:setflag");
+    memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+    // LIGGGHTS' own check of the coefficients would only say "All pair coeffs
+    // are not set": every type pair is marked set, and init_style names the
+    // type that has no shape
+    for (int i = 0; i <= n; i++)
+        for (int j = 0; j <= n; j++) setflag[i][j] = 1;
+    has_shape_.assign(n + 1, false);
+    shapes_.assign(n, egg_shape());
+    metrics_.assign(n, egg_metrics());
+}
+
+// pair_style egg kn K kt K gamman G gammat G mu M [contact gp|depth]
+//            [tangential history|off] [tol T] [max_iter N]
+void PairEgg::settings(int narg, char **arg)
+{
+    const char *style = "pair_style egg";
+    bool have[5] = {false, false, false, false, false};
+    const char *names[5] = {"kn", "kt", "gamman", "gammat", "mu"};
+    double *values[5] = {&law_.kn, &law_.kt, &law_.gamman, &law_.gammat, &law_.mu};
+    for (int iarg = 0; iarg < narg; iarg += 2) {
+        const char *key = arg[iarg];
+        if (iarg + 1 >= narg) {
+            const std::string msg = std::string(style) + ": keyword '" + key + "' needs a value";
+            error->all(FLERR, msg.c_str());
+        }
+        const char *value = arg[iarg + 1];
+        bool known = false;
+        for (int k = 0; k < 5; k++)
+            if (std::strcmp(key, names[k]) == 0) {
+                *values[k] = positive_number(error, style, key, value, k != 0);
+                have[k] = known = true;
+            }
+        if (known) continue;
+        if (std::strcmp(key, "contact") == 0) {
+            if (std::strcmp(value, "gp") == 0) definition_ = ContactDefinition::GP;
+            else if (std::strcmp(value, "depth") == 0) definition_ = ContactDefinition::DEPTH;
+            else error->all(FLERR, "pair_style egg: contact must be gp or depth");
+        } else if (std::strcmp(key, "tangential") == 0) {
+            if (std::strcmp(value, "history") == 0) law_.tangential = true;
+            else if (std::strcmp(value, "off") == 0) law_.tangential = false;
+            else error->all(FLERR, "pair_style egg: tangential must be history or off");
+        } else if (std::strcmp(key, "tol") == 0) {
+            options_.tol = positive_number(error, style, key, value, false);
+        } else if (std::strcmp(key, "max_iter") == 0) {
+            options_.max_iter = static_cast<int>(positive_number(error, style, key, value, false));
+        } else {
+            const std::string msg = std::string(style) + ": unknown keyword '" + key +
+                                    "' (kn kt gamman gammat mu contact tangential tol max_iter)";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+    for (int k = 0; k < 5; k++)
+        if (!have[k]) {
+            const std::string msg = std::string(style) + ": keyword " + names[k] + " is missing";
+            error->all(FLERR, msg.c_str());
+        }
+    find_theta();
+}
+
+// The per-atom angle: one fix property/atom, made here unless the input made it.
+void PairEgg::find_theta()
+{
+    theta_ = static_cast<FixPropertyAtom *>(
+        modify->find_fix_property(kThetaName, "property/atom", "scalar", 0, 0, "pair_style egg", false));
+    if (theta_) return;
+    const char *args[] = {kThetaName, "all", "property/atom", kThetaName, "scalar", "yes", "yes", "no", "0.0"};
+    theta_ = modify->add_fix_property_atom(9, const_cast<char **>(args), "pair_style egg");
+}
+
+double *PairEgg::theta() const { return theta_->vector_atom; }
+
+// pair_coeff I I a b K: the shape of atom type I (a shape belongs to a type,
+// so I and J name the same types).
+void PairEgg::coeff(int narg, char **arg)
+{
+    if (narg != 5) error->all(FLERR, "pair_coeff for pair_style egg: give pair_coeff I I a b K");
+    if (!allocated) allocate();
+    int ilo, ihi, jlo, jhi;
+    force->bounds(arg[0], atom->ntypes, ilo, ihi);
+    force->bounds(arg[1], atom->ntypes, jlo, jhi);
+    if (ilo != jlo || ihi != jhi)
+        error->all(FLERR, "pair_coeff for pair_style egg: a shape belongs to atom types, "
+                          "give the same types twice (pair_coeff I I a b K)");
+    double v[3];
+    for (int k = 0; k < 3; k++) {
+        char *end = nullptr;
+        v[k] = std::strtod(arg[2 + k], &end);
+        if (end == arg[2 + k] || *end != '\0') {
+            const std::string msg = std::string("pair_coeff for pair_style egg: '") + arg[2 + k] + "' is not a number";
+            error->all(FLERR, msg.c_str());
+        }
+    }
+    egg_shape s;
+    const int status = egg_shape_init(&s, v[0], v[1], v[2]);
+    if (status != EGG_OK) {
+        const char *why = !(v[0] > 0.0) ? "a must be positive"
+                        : !(v[1] > 0.0) ? "b must be positive"
+                        : !(v[2] >= 0.0 && v[2] < 1.0) ? "K must be in [0, 1)"
+                                                        : egg_strerror(status);
+        const std::string msg = std::string("pair_coeff for pair_style egg: a = ") + arg[2] + ", b = " + arg[3] +
+                                ", K = " + arg[4] + ": " + why;
+        error->all(FLERR, msg.c_str());
+    }
+    egg_metrics m;
+    egg_shape_metrics(&s, &m);
+    for (int i = ilo; i <= ihi; i++) {
+        shapes_[i - 1] = s;
+        metrics_[i - 1] = m;
+        has_shape_[i] = true;
+    }
+}
+
+void PairEgg::init_style()
+{
+    if (domain->dimension != 2) error->all(FLERR, "pair_style egg is 2-D only: the input needs dimension 2");
+    if (!atom->sphere_flag)
+        error->all(FLERR, "pair_style egg needs atom_style sphere (omega, torque and per-atom mass)");
+    if (!atom->rmass_flag) error->all(FLERR, "pair_style egg needs per-atom masses (atom_style sphere)");
+    if (force->newton_pair)
+        error->all(FLERR, "pair_style egg needs newton off (each rank computes the pairs it owns an atom of)");
+    if (!comm->ghost_velocity)
+        error->all(FLERR, "pair_style egg needs the velocities of ghost atoms: communicate single vel yes");
+    for (int i = 1; i <= atom->ntypes; i++)
+        if (!has_shape_[i]) {
+            const std::string msg = "pair_style egg: atom type " + std::to_string(i) +
+                                    " has no shape (pair_coeff " + std::to_string(i) + " " +
+                                    std::to_string(i) + " a b K)";
+            error->all(FLERR, msg.c_str());
+        }
+    find_theta();
+    // the springs' store: one, made on the first run
+    history_ = nullptr;
+    for (int i = 0; i < modify->nfix; i++)
+        if (std::strcmp(modify->fix[i]->style, "egg/history") == 0)
+            history_ = static_cast<FixEggHistory *>(modify->fix[i]);
+    if (!history_ && law_.tangential) {
+        const char *args[] = {"egg_history", "all", "egg/history"};
+        modify->add_fix(3, const_cast<char **>(args), nullptr);
+        history_ = static_cast<FixEggHistory *>(modify->fix[modify->nfix - 1]);
+    }
+    neighbor->request(this);
+}
+
+// The neighbour cutoff of a type pair: the bounding circles about the mass
+// centres (atom positions are mass centres) just touch.
+double PairEgg::init_one(int i, int j)
+{
+    if (!has_shape_[i] || !has_shape_[j]) {
+        const int t = has_shape_[i] ? j : i;
+        const std::string msg = "pair_style egg: atom type " + std::to_string(t) + " has no shape (pair_coeff " +
+                                std::to_string(t) + " " + std::to_string(t) + " a b K)";
+        error->all(FLERR, msg.c_str());
+    }
+    return shapes_[i - 1].rcheck + shapes_[j - 1].rcheck;
+}
+
+// The touching pairs of this rank's neighbour list: every pair is handed to
+// the library with the lower atom ID first, so that the two ranks that see a
+// pair across their boundary compute it to the same bits.
+void PairEgg::contacts()
+{
+    const int nlocal = atom->nlocal;
+    const int nall = nlocal + atom->nghost;
+    double **x = atom->x;
+    const int *type = atom->type;
+    const tagint *tag = atom->tag;
+    const double *th = theta();
+    poses_.resize(nall);
+    shape_of_.resize(nall);
+    for (int i = 0; i < nall; i++) {
+        poses_[i].x = x[i][0];
+        poses_[i].y = x[i][1];
+        poses_[i].theta = th[i];
+        shape_of_[i] = type[i] - 1;
+    }
+    pairs_.clear();
+    for (int ii = 0; ii < list->inum; ii++) {
+        const int i = list->ilist[ii];
+        const int *jlist = list->firstneigh[i];
+        for (int jj = 0; jj < list->numneigh[i]; jj++) {
+            const int j = jlist[jj] & NEIGHMASK;
+            if (tag[i] == tag[j]) error->one(FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
+            egg_pair p;
+            p.i = tag[i] < tag[j] ? i : j;
+            p.j = tag[i] < tag[j] ? j : i;
+            pairs_.push_back(p);
+        }
+    }
+    const int npairs = static_cast<int>(pairs_.size());
+    which_.resize(npairs);
+    contacts_.resize(npairs);
+    int count = 0;
+    const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_TOUCHING;
+    const int status = egg_batch_contacts(nall, shapes_.data(), static_cast<int>(shapes_.size()), shape_of_.data(),
+                                          poses_.data(), pairs_.data(), npairs, level, &options_, 1, which_.data(),
+                                          contacts_.data(), npairs, &count, nullptr);
+    if (status == EGG_EINVAL || status == EGG_ERANGE) {
+        const std::string msg = std::string("pair_style egg: the contact query refused the step: ") +
+                                egg_strerror(status) + " (a position or angle not finite?)";
+        error->one(FLERR, msg.c_str());
+    }
+    which_.resize(count);
+    contacts_.resize(count);
+    if (definition_ == ContactDefinition::DEPTH)
+        for (int k = 0; k < count; k++) {
+            const egg_pair &p = pairs_[which_[k]];
+            egg_penetration_query(&shapes_[shape_of_[p.i]], &poses_[p.i], &shapes_[shape_of_[p.j]], &poses_[p.j],
+                                  &options_, &contacts_[k]);
+        }
+}
+
+void PairEgg::compute(int eflag, int vflag)
+{
+    if (eflag || vflag) ev_setup(eflag, vflag);
+    else evflag = vflag_fdotr = 0;
+
+    // angles of the ghost atoms as they are now
+    theta_->do_forward_comm();
+    contacts();
+
+    const int nlocal = atom->nlocal;
+    double **x = atom->x, **v = atom->v, **omega = atom->omega;
+    double **f = atom->f, **torque = atom->torque;
+    const double *rmass = atom->rmass;
+    const tagint *tag = atom->tag;
+    const bool advance = !update->setupflag;
+    const bool springs = law_.tangential && history_;
+    if (springs && advance) history_->begin(nlocal);
+    contact_count_ = 0;
+    largest_overlap_ = 0.0;
+
+    for (size_t k = 0; k < contacts_.size(); k++) {
+        const egg_contact &c = contacts_[k];
+        if (!c.touching) continue;
+        const int i = pairs_[which_[k]].i, j = pairs_[which_[k]].j;
+        const Body bi = {{x[i][0], x[i][1]}, {v[i][0], v[i][1]}, omega[i][2]};
+        const Body bj = {{x[j][0], x[j][1]}, {v[j][0], v[j][1]}, omega[j][2]};
+        const double en[2] = {-c.normal[0], -c.normal[1]};  // from j towards i
+        const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
+        double shear[2] = {0.0, 0.0};
+        if (springs) {
+            if (i < nlocal) history_->find(i, tag[j], shear);
+            else history_->find(j, tag[i], shear);
+        }
+        const PairForce pf = contact_force(law_, en, c.point, c.overlap, bi, bj, meff, update->dt, shear, advance);
+        if (i < nlocal) {
+            contact_count_++;
+            largest_overlap_ = std::max(largest_overlap_, c.overlap / std::min(shapes_[shape_of_[i]].b, shapes_[shape_of_[j]].b));
+        }
+        if (springs && advance) {
+            if (i < nlocal) history_->add(i, tag[j], shear);
+            if (j < nlocal) history_->add(j, tag[i], shear);
+        }
+        if (i < nlocal) {
+            f[i][0] += pf.f[0];
+            f[i][1] += pf.f[1];
+            torque[i][2] += pf.torque_i;
+        }
+        if (j < nlocal) {
+            f[j][0] -= pf.f[0];
+            f[j][1] -= pf.f[1];
+            torque[j][2] += pf.torque_j;
+        }
+        if (evflag)
+            ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
+    }
+    if (springs && advance) history_->commit(nlocal);
+}
+
+PairEgg *find_pair_egg(LAMMPS *lmp, const char *caller)
+{
+    Pair *p = lmp->force->pair_match("egg", 1);
+    if (!p) {
+        const std::string msg = std::string(caller) + " needs pair_style egg (it holds the shapes and the force law)";
+        lmp->error->all(FLERR, msg.c_str());
+    }
+    return static_cast<PairEgg *>(p);
+}
+
+}  // namespace egg_host

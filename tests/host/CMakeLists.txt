@@ -1,0 +1,16 @@
+# Tests of the LIGGGHTS host.  Open MPI refuses root unless told; the two
+# variables tell it (and mean nothing to other users).
+set(_mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_executable(host_check host_check.cpp)
+set_target_properties(host_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(host_check PRIVATE -Wall -Wextra)
+target_link_libraries(host_check PRIVATE egg_host)
+
+add_test(NAME host_circles_match_gran
+         COMMAND sh -c "$<TARGET_FILE:host_check> circles && $<TARGET_FILE:host_check> circles-run")
+add_test(NAME host_ranks_agree
+         COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:host_check> ranks)
+add_test(NAME host_matches_library COMMAND host_check library)
+add_test(NAME host_bad_input
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+set_tests_properties(${EGG_HOST_TESTS} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 300)

@@ -1,0 +1,70 @@
+#!/bin/sh
+# host_bad_input: inputs that pair_style egg and its fixes must refuse with a
+# LIGGGHTS "ERROR:" line naming the problem and a non-zero exit, within a
+# time limit (no crash, no hang).   bad_input.sh LIGGGHTS-EGG WORKDIR
+set -u
+exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+dir=$2
+mkdir -p "$dir" && cd "$dir" || exit 1
+failures=0
+
+# case_ NAME EXPECTED-TEXT runs NAME.in (a valid 2-D egg scene with one
+# line changed)
+case_() {
+  name=$1
+  expect=$2
+  timeout 60 "$exe" -in "$name.in" -log none > "$name.out" 2>&1
+  status=$?
+  if [ $status -ne 0 ] && [ $status -ne 124 ] && [ $status -lt 128 ] && grep -q "^ERROR.*$expect" "$name.out"; then
+    echo "ok:   $name: exit $status, $(grep -m1 '^ERROR' "$name.out")"
+  else
+    echo "FAIL: $name: exit $status (124: timed out, >128: a signal), expected an ERROR line with '$expect'; the output ends:"
+    tail -5 "$name.out"
+    failures=$((failures + 1))
+  fi
+}
+
+scene() {  # $1: the dimension line, $2: the pair_style line, $3: the shapes
+  cat <<EOS
+$1
+units si
+atom_style sphere
+atom_modify map array
+boundary f f p
+newton off
+communicate single vel yes
+region box block 0 0.01 0 0.01 -0.001 0.001 units box
+create_box 2 box
+create_atoms 1 single 0.003 0.003 0 units box
+create_atoms 2 single 0.006 0.003 0 units box
+$2
+$3
+fix integrate all nve/egg density 2500
+run 10
+EOS
+}
+
+good_pair="pair_style egg kn 1e4 kt 3e3 gamman 10 gammat 10 mu 0.5"
+good_shapes="pair_coeff 1 1 0.001 0.0007 0.3
+pair_coeff 2 2 0.001 0.0007 0.3"
+
+scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.001 0.0007 1.0
+pair_coeff 2 2 0.001 0.0007 0.3" > K_is_one.in
+case_ K_is_one "K = 1.0"
+scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.0 0.0007 0.3
+pair_coeff 2 2 0.001 0.0007 0.3" > a_not_positive.in
+case_ a_not_positive "a = 0.0"
+scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.001 0.0007 0.3" > type_without_shape.in
+case_ type_without_shape "atom type 2 has no shape"
+scene "dimension 3" "$good_pair" "$good_shapes" > box_3d.in
+case_ box_3d "2-D only"
+scene "dimension 2" "$good_pair colour blue" "$good_shapes" > unknown_keyword.in
+case_ unknown_keyword "unknown keyword 'colour'"
+scene "dimension 2" "pair_style egg kt 3e3 gamman 10 gammat 10 mu 0.5" "$good_shapes" > missing_stiffness.in
+case_ missing_stiffness "kn is missing"
+scene "dimension 2" "$good_pair" "pair_coeff 1 2 0.001 0.0007 0.3
+pair_coeff 2 2 0.001 0.0007 0.3" > shape_of_a_type_pair.in
+case_ shape_of_a_type_pair "same types twice"
+
+[ $failures -eq 0 ] || { echo "$failures case(s) failed"; exit 1; }
+echo "all cases refused as they should be"

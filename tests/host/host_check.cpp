@@ -1,0 +1,412 @@
+// Checks of the LIGGGHTS host, each an instance (or two) of LIGGGHTS with the
+// egg styles inside this process:
+//
+//   host_check circles   pair_style egg on circles against LIGGGHTS' own
+//                        pair_style gran model hooke/stiffness tangential history:
+//                        forces and torques on snapshots
+//   host_check circles-run   the same, positions over a run without friction
+//   host_check ranks     (under mpirun -np 2) the same settling run on 2 ranks
+//                        and on 1 rank
+//   host_check library   the pair style's contacts and forces against
+//                        egg_batch_contacts and the force law, by hand
+//
+// Exit status 0 when every check holds; each prints what it measured.
+#include <fcntl.h>
+#include <mpi.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "egg_styles.hpp"
+#include "force.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+int failures = 0;
+
+void check(bool ok, const char *what)
+{
+    if (!ok) failures++;
+    std::printf("%s %s\n", ok ? "ok:  " : "FAIL:", what);
+}
+
+// One LIGGGHTS instance with the egg styles, quiet, fed command by command.
+struct Instance {
+    LAMMPS *lmp;
+    explicit Instance(MPI_Comm comm)
+    {
+        const char *args[] = {"host_check", "-screen", "none", "-log", "none"};
+        lmp = new LAMMPS(5, const_cast<char **>(args), comm);
+        egg_host::register_styles(lmp);
+    }
+    ~Instance() { delete lmp; }
+    void run(const std::string &lines)
+    {
+        size_t start = 0;
+        while (start < lines.size()) {
+            size_t end = lines.find('\n', start);
+            if (end == std::string::npos) end = lines.size();
+            const std::string line = lines.substr(start, end - start);
+            if (!line.empty()) lmp->input->one(line.c_str());
+            start = end + 1;
+        }
+    }
+};
+
+// Per-atom state by atom ID, gathered to rank 0 of the instance's world.
+struct State {
+    std::map<int, std::vector<double>> atoms;  // id -> x y vx vy omega fx fy torque
+};
+
+State gather(Instance &in)
+{
+    Atom *atom = in.lmp->atom;
+    std::vector<double> mine;
+    for (int i = 0; i < atom->nlocal; i++) {
+        const double row[9] = {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1], atom->v[i][0],
+                               atom->v[i][1], atom->omega[i][2], atom->f[i][0], atom->f[i][1], atom->torque[i][2]};
+        mine.insert(mine.end(), row, row + 9);
+    }
+    MPI_Comm world = in.lmp->world;
+    int nprocs, me;
+    MPI_Comm_size(world, &nprocs);
+    MPI_Comm_rank(world, &me);
+    int n = static_cast<int>(mine.size());
+    std::vector<int> counts(nprocs), offsets(nprocs, 0);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+    int total = 0;
+    for (int p = 0; p < nprocs; p++) {
+        offsets[p] = total;
+        total += counts[p];
+    }
+    std::vector<double> all(me == 0 ? total : 0);
+    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, world);
+    State s;
+    for (size_t k = 0; k + 9 <= all.size(); k += 9)
+        s.atoms[static_cast<int>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + 9);
+    return s;
+}
+
+// ---- circles: pair_style egg against pair_style gran ----
+
+// 144 circles of radius 1 mm in a periodic square, about half of it covered,
+// with velocities and spins that make many contacts in the first steps.
+// The neighbour lists are built every step: LIGGGHTS keeps the spring of a
+// pair that has come apart until the next build (and reuses it if the pair
+// touches again before), where pair_style egg drops it at once; with a build
+// every step the two rules are one.
+std::string circle_scene()
+{
+    return "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary p p p\nnewton off\n"
+           "communicate single vel yes\n"
+           "region box block 0 0.03 0 0.03 -0.001 0.001 units box\ncreate_box 1 box\n"
+           "neighbor 0.0004 bin\nneigh_modify delay 0 every 1 check no\n"
+           "lattice sq 0.0025 origin 0.5 0.5 0\ncreate_atoms 1 box\n"
+           "set group all diameter 0.002\nset group all mass 0.0078\n"
+           "variable px atom x+0.0002*sin(id*3.1)\nvariable py atom y+0.0002*cos(id*1.3)\n"
+           "set group all x v_px y v_py\n"
+           "variable vx atom 0.4*sin(id*1.7)\nvariable vy atom 0.4*cos(id*2.3)\nvariable wz atom 300*sin(id*0.9)\n"
+           "set group all vx v_vx vy v_vy omegaz v_wz\n";
+}
+
+std::string gran_style(double mu)
+{
+    char b[1024];
+    std::snprintf(b, sizeof b,
+                  "fix m1 all property/global kn peratomtypepair 1 4e5\n"
+                  "fix m2 all property/global kt peratomtypepair 1 1.1e5\n"
+                  "fix m3 all property/global gamman peratomtypepair 1 1.2e4\n"
+                  "fix m4 all property/global gammat peratomtypepair 1 6e3\n"
+                  "fix m5 all property/global coefficientFriction peratomtypepair 1 %g\n"
+                  "pair_style gran model hooke/stiffness tangential history\npair_coeff * *\n"
+                  "fix integrate all nve/sphere\nfix plane all enforce2d\ntimestep 2e-5\n",
+                  mu);
+    return b;
+}
+
+std::string egg_style(double mu)
+{
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu %g\npair_coeff 1 1 0.001 0.001 0\n"
+                  "fix integrate all nve/egg\nfix plane all enforce2d\ntimestep 2e-5\n",
+                  mu);
+    return b;
+}
+
+// largest |a - b| over the columns [c0, c1) of every atom, relative to the
+// largest |b| of those columns over all atoms
+double largest_difference(const State &a, const State &b, int c0, int c1, double *scale)
+{
+    double diff = 0.0, big = 0.0;
+    for (const auto &kv : b.atoms) {
+        const auto it = a.atoms.find(kv.first);
+        if (it == a.atoms.end()) return INFINITY;
+        for (int c = c0; c < c1; c++) {
+            diff = std::max(diff, std::fabs(it->second[c] - kv.second[c]));
+            big = std::max(big, std::fabs(kv.second[c]));
+        }
+    }
+    if (scale) *scale = big;
+    return a.atoms.size() == b.atoms.size() ? diff : INFINITY;
+}
+
+void circles()
+{
+    // 1. snapshots of one run from the same start: forces and torques after
+    // 20, 100 and 400 steps (springs loaded, some at the Coulomb cap)
+    {
+        Instance gran(MPI_COMM_WORLD), egg(MPI_COMM_WORLD);
+        gran.run(circle_scene() + gran_style(0.5));
+        egg.run(circle_scene() + egg_style(0.5));
+        int done = 0;
+        for (int steps : {20, 100, 400}) {
+            gran.run("run " + std::to_string(steps - done));
+            egg.run("run " + std::to_string(steps - done));
+            done = steps;
+            const State g = gather(gran), e = gather(egg);
+            double fscale = 0, tscale = 0;
+            const double df = largest_difference(e, g, 5, 7, &fscale);
+            const double dt = largest_difference(e, g, 7, 8, &tscale);
+            char what[256];
+            std::snprintf(what, sizeof what,
+                          "circles, after %d steps: forces differ by %.2e of the largest (%.3g N), torques by %.2e "
+                          "(of %.3g N m); allowed 1e-10",
+                          steps, df / fscale, fscale, dt / tscale, tscale);
+            check(df <= 1e-10 * fscale && dt <= 1e-10 * tscale && fscale > 0 && tscale > 0, what);
+        }
+    }
+}
+
+void circles_run()
+{
+    // positions over a run of repeated collisions, friction off (the
+    // spin then never feeds back into the motion); the step up to which they
+    // agree to 1e-8 of the radius
+    Instance gran(MPI_COMM_WORLD), egg(MPI_COMM_WORLD);
+    gran.run(circle_scene() + gran_style(0.0));
+    egg.run(circle_scene() + egg_style(0.0));
+    int agree_until = 0;
+    double at_1000 = 0.0;
+    for (int step = 100; step <= 3000; step += 100) {
+        gran.run("run 100");
+        egg.run("run 100");
+        const double d = largest_difference(gather(egg), gather(gran), 0, 2, nullptr);
+        if (step == 1000) at_1000 = d;
+        if (d <= 1e-8 * 1e-3 && agree_until == step - 100) agree_until = step;
+    }
+    char what[256];
+    std::snprintf(what, sizeof what,
+                  "circles, friction off: positions agree to 1e-8 of the radius for %d steps (difference at step 1000: "
+                  "%.2e of the radius); needed 1000",
+                  agree_until, at_1000 / 1e-3);
+    check(agree_until >= 1000, what);
+}
+
+// ---- ranks: 2 ranks against 1 ----
+
+// About 300 eggs of three shapes on a lattice, settling under gravity in a
+// box with walls.  The atoms are made one by one, so that their IDs (and the
+// types and angles that follow from the IDs) do not depend on the number of
+// ranks, as create_atoms on a region's IDs do.
+std::string settle_scene()
+{
+    std::string in =
+        "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary f f p\nnewton off\n"
+        "communicate single vel yes\nprocessors * 1 1\n"
+        "region box block 0 0.05 0 0.05 -0.001 0.001 units box\ncreate_box 3 box\n"
+        "neighbor 0.0004 bin\nneigh_modify delay 0\n";
+    char line[128];
+    for (int row = 0; row < 17; row++)
+        for (int col = 0; col < 18; col++) {
+            std::snprintf(line, sizeof line, "create_atoms 1 single %.6f %.6f 0 units box\n", 0.0015 + 0.0026 * col,
+                          0.0015 + 0.0026 * row);
+            in += line;
+        }
+    return in +
+           "variable kind atom 1+id-3*floor(id/3)\nset group all type v_kind\n"
+           "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5\n"
+           "pair_coeff 1 1 0.0010 0.0007 0.30\npair_coeff 2 2 0.0011 0.0005 0.00\npair_coeff 3 3 0.0009 0.0007 0.80\n"
+           "fix integrate all nve/egg density 2500\nfix walls all wall/egg xplane 0.0 0.05 yplane 0.0 NULL\n"
+           "fix gravity all gravity 9.81 vector 0.0 -1.0 0.0\nfix plane all enforce2d\nrun 0\n"
+           "variable golden atom id*0.6180339887\nvariable angle atom 6.283185307*(v_golden-floor(v_golden))\n"
+           "set group all property/atom eggTheta v_angle\ntimestep 4e-5\n"
+           "thermo_style custom step f_integrate[1] f_integrate[2]\n";
+}
+
+void ranks()
+{
+    int me, nprocs;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    if (nprocs != 2) {
+        if (me == 0) std::printf("FAIL: host_check ranks runs under mpirun -np 2\n");
+        failures++;
+        return;
+    }
+    MPI_Comm solo;
+    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+    Instance two(MPI_COMM_WORLD);
+    Instance *one = me == 0 ? new Instance(solo) : nullptr;
+    two.run(settle_scene());
+    if (one) one->run(settle_scene());
+    int agree_until = 0, natoms_two = 0, natoms_one = 0;
+    bool same_atoms = true, same_contacts_while_agreeing = true;
+    double worst_late = 0.0;
+    for (int step = 0; step < 5000;) {
+        const int chunk = step < 2000 ? 20 : 500;
+        step += chunk;
+        two.run("run " + std::to_string(chunk));
+        if (one) one->run("run " + std::to_string(chunk));
+        const State s2 = gather(two);
+        const double c2 = two.lmp->modify->fix[two.lmp->modify->find_fix("integrate")]->compute_vector(0);
+        if (me != 0) continue;
+        const State s1 = gather(*one);
+        const double c1 = one->lmp->modify->fix[one->lmp->modify->find_fix("integrate")]->compute_vector(0);
+        natoms_two = static_cast<int>(s2.atoms.size());
+        natoms_one = static_cast<int>(s1.atoms.size());
+        if (natoms_two != natoms_one || natoms_one != static_cast<int>(one->lmp->atom->natoms)) same_atoms = false;
+        const double d = largest_difference(s2, s1, 0, 2, nullptr);
+        if (d <= 1e-12 && agree_until == step - chunk) {
+            agree_until = step;
+            if (c1 != c2) same_contacts_while_agreeing = false;
+        }
+        worst_late = d;
+    }
+    if (me == 0) {
+        char what[300];
+        std::snprintf(what, sizeof what, "ranks: %d atoms on 2 ranks, %d on 1, none lost", natoms_two, natoms_one);
+        check(same_atoms && natoms_one > 300, what);
+        std::snprintf(what, sizeof what,
+                      "ranks: positions on 2 and on 1 rank equal to 1e-12 m (1e-9 of the size) for %d of 5000 steps, "
+                      "with the same contact count; at step 5000 they differ by %.2e m; needed 1000",
+                      agree_until, worst_late);
+        check(agree_until >= 1000 && same_contacts_while_agreeing, what);
+    }
+    delete one;
+    if (solo != MPI_COMM_NULL) MPI_Comm_free(&solo);
+}
+
+// ---- library: the pair style against egg_batch_contacts and the force law ----
+
+void library()
+{
+    Instance in(MPI_COMM_WORLD);
+    in.run(settle_scene() + "run 3000\nunfix gravity\nunfix walls\nrun 0");
+    Atom *atom = in.lmp->atom;
+    auto *pair = static_cast<egg_host::PairEgg *>(in.lmp->force->pair);
+    const int n = atom->nlocal;
+    // every pair of eggs, lower ID first, with poses read from the atoms
+    std::vector<egg_pose> poses(n);
+    std::vector<int> shape_of(n);
+    for (int i = 0; i < n; i++) {
+        poses[i] = {atom->x[i][0], atom->x[i][1], pair->theta()[i]};
+        shape_of[i] = atom->type[i] - 1;
+    }
+    std::vector<egg_pair> all;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            if (atom->tag[i] < atom->tag[j]) all.push_back({i, j});
+    std::vector<int> which(all.size());
+    std::vector<egg_contact> contacts(all.size());
+    int count = 0;
+    egg_batch_contacts(n, pair->shapes().data(), static_cast<int>(pair->shapes().size()), shape_of.data(),
+                       poses.data(), all.data(), static_cast<int>(all.size()), EGG_LEVEL_CONTACT, &pair->options(), 1,
+                       which.data(), contacts.data(), static_cast<int>(all.size()), &count, nullptr);
+    // the pair style's, by the IDs of the pair
+    std::map<std::pair<int, int>, egg_contact> style;
+    for (size_t k = 0; k < pair->last_which().size(); k++) {
+        const egg_pair &p = pair->last_pairs()[pair->last_which()[k]];
+        style[{atom->tag[p.i], atom->tag[p.j]}] = pair->last_contacts()[k];
+    }
+    int same = 0;
+    std::vector<double> f(3 * n, 0.0);
+    egg_host::FixEggHistory *history = nullptr;
+    for (int k = 0; k < in.lmp->modify->nfix; k++)
+        if (std::strcmp(in.lmp->modify->fix[k]->style, "egg/history") == 0)
+            history = static_cast<egg_host::FixEggHistory *>(in.lmp->modify->fix[k]);
+    int with_spring = 0;
+    for (int k = 0; k < count; k++) {
+        const egg_pair &p = all[which[k]];
+        const auto it = style.find({atom->tag[p.i], atom->tag[p.j]});
+        if (it != style.end() && std::memcmp(&it->second, &contacts[k], sizeof(egg_contact)) == 0) same++;
+        // the force law by hand, with the spring the history holds
+        const egg_contact &c = contacts[k];
+        const int i = p.i, j = p.j;
+        const egg_host::Body bi = {{atom->x[i][0], atom->x[i][1]}, {atom->v[i][0], atom->v[i][1]}, atom->omega[i][2]};
+        const egg_host::Body bj = {{atom->x[j][0], atom->x[j][1]}, {atom->v[j][0], atom->v[j][1]}, atom->omega[j][2]};
+        const double en[2] = {-c.normal[0], -c.normal[1]};
+        const double meff = atom->rmass[i] * atom->rmass[j] / (atom->rmass[i] + atom->rmass[j]);
+        double shear[2];
+        history->find(i, atom->tag[j], shear);
+        if (shear[0] != 0.0 || shear[1] != 0.0) with_spring++;
+        const egg_host::PairForce pf =
+            egg_host::contact_force(pair->law(), en, c.point, c.overlap, bi, bj, meff, in.lmp->update->dt, shear, false);
+        f[3 * i] += pf.f[0];
+        f[3 * i + 1] += pf.f[1];
+        f[3 * i + 2] += pf.torque_i;
+        f[3 * j] -= pf.f[0];
+        f[3 * j + 1] -= pf.f[1];
+        f[3 * j + 2] += pf.torque_j;
+    }
+    char what[300];
+    std::snprintf(what, sizeof what,
+                  "library: %d touching pairs of %zu (all pairs of %d eggs); the pair style found %zu, %d of them the same to the bit",
+                  count, all.size(), n, style.size(), same);
+    check(count > n && same == count && static_cast<int>(style.size()) == count, what);
+    double df = 0, dt = 0, fs = 0, ts = 0;
+    for (int i = 0; i < n; i++) {
+        df = std::max({df, std::fabs(f[3 * i] - atom->f[i][0]), std::fabs(f[3 * i + 1] - atom->f[i][1])});
+        dt = std::max(dt, std::fabs(f[3 * i + 2] - atom->torque[i][2]));
+        fs = std::max({fs, std::fabs(f[3 * i]), std::fabs(f[3 * i + 1])});
+        ts = std::max(ts, std::fabs(f[3 * i + 2]));
+    }
+    std::snprintf(what, sizeof what,
+                  "library: forces equal the force law to %.2e of the largest, torques to %.2e (%d contacts with a "
+                  "spring); allowed 1e-13 (summation order)",
+                  df / fs, dt / ts, with_spring);
+    check(df <= 1e-13 * fs && dt <= 1e-13 * ts && with_spring > 0, what);
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    MPI_Init(&argc, &argv);
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    const std::string what = argc > 1 ? argv[1] : "";
+    // LIGGGHTS' granular styles, run inside a program of ours, print pages of
+    // warnings of duplicate entries in their style tables to stderr (the
+    // tables are filled twice; harmless); our results go to stdout
+    if (what == "circles" || what == "circles-run") {
+        const int null = open("/dev/null", O_WRONLY);
+        dup2(null, 2);
+        close(null);
+    }
+    if (what == "circles") circles();
+    else if (what == "circles-run") circles_run();
+    else if (what == "ranks") ranks();
+    else if (what == "library") library();
+    else {
+        if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library\n");
+        failures = 1;
+    }
+    int all = 0;
+    MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return all == 0 ? 0 : 1;
+}
