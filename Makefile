@@ -147,17 +147,19 @@ bench: deps
 # threaded test under ThreadSanitizer (CI runs both).  The packaging tests
 # (install, symbols, ABI) and the timing smoke test are for the plain build.
 SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# (the LIGGGHTS host is left out: LIGGGHTS and Open MPI are not instrumented
+# and their own allocations at exit would read as leaks)
 sanitize: deps
-	cmake -S . -B $(BUILD)/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS="$(SAN_FLAGS)" \
+	cmake -S . -B $(BUILD)/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEGG_WITH_LIGGGHTS=OFF -DCMAKE_C_FLAGS="$(SAN_FLAGS)" \
 	    -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" -DCMAKE_Fortran_FLAGS="$(SAN_FLAGS)" \
 	    -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SAN_FLAGS)"
 	cmake --build $(BUILD)/asan -j 2
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(BUILD)/asan \
-	    --output-on-failure -j 2 -E "consumers|exported_symbols|abi_baseline|clones_same_bits|bench_quick|tradeoff_quick"
+	    --output-on-failure -j 2 -E "consumers|exported_symbols|abi_baseline|clones_same_bits|bench_quick|tradeoff_quick|host_"
 	# (without OpenMP, whose runtime is not instrumented, and without the ifunc
 	# clones: their resolver runs in the loader, before
 	# ThreadSanitizer's runtime is up, and crashes instrumented)
-	cmake -S . -B $(BUILD)/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEGG_WITH_FORTRAN=OFF -DEGG_WITH_OPENMP=OFF \
+	cmake -S . -B $(BUILD)/tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEGG_WITH_FORTRAN=OFF -DEGG_WITH_OPENMP=OFF -DEGG_WITH_LIGGGHTS=OFF \
 	    -DCMAKE_C_FLAGS="-fsanitize=thread" -DCMAKE_CXX_FLAGS="-fsanitize=thread -DEGG_NO_CLONES" \
 	    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread"
 	cmake --build $(BUILD)/tsan -j 2 --target test_solvers
