@@ -75,7 +75,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         out = egg_contact{};
         PairWork &w = ch.work[slot];
         ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &w.f);
-        if (ch.rejected[slot]) continue;
+        if (ch.rejected[slot] || boxes_apart(s1, s2, w.f.T12)) continue;  // (not touching: out stays zero)
         const bool common = set.solver == EGG_SOLVER_NEWTON && start_samples(s1, s2) == 0 &&
                             !(s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) &&
                             !(level == Level::kContact && same_set(s1, s2, w.f.T12));

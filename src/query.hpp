@@ -136,6 +136,32 @@ struct PairFrame {
     Frame T12;                // egg 1's local frame into egg 2's
 };
 
+// The boxes [-a, a] x [-bmax, bmax] about the two eggs' geometric centres
+// (each egg lies in its own): separated along one of their four axes, the
+// eggs are apart.  Exact, and cheap next to a Newton search: the batch runs
+// it on every pair that passes the bounding circles (in a granular gas a
+// fifth of the near misses end here); the single-pair queries, mostly asked
+// about touching pairs, do without it.  Two circles skip it: their circles
+// are exact.
+// bmax comes from rmax, the box corner farthest from the mass centre
+// (geometry.cpp); the margin, far above the rounding of T12, keeps every pair
+// that touches to within 1e-12 of the sizes.
+inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) return false;
+    const double A1 = s1.a - s1.xc, A2 = s2.a - s2.xc;
+    const double h1 = std::sqrt((s1.rmax - A1) * (s1.rmax + A1));
+    const double h2 = std::sqrt((s2.rmax - A2) * (s2.rmax + A2));
+    const double margin = 1e-12 * (s1.a + s2.a + h1 + h2);
+    const double ac = std::fabs(T12.r00), as = std::fabs(T12.r10);  // |cos|, |sin| of the relative angle
+    // along egg 2's axes: egg 1's centre is T12's offset
+    if (std::fabs(T12.ox) > s2.a + s1.a * ac + h1 * as + margin) return true;
+    if (std::fabs(T12.oy) > h2 + s1.a * as + h1 * ac + margin) return true;
+    // along egg 1's axes: the offset turned back into egg 1's frame
+    const double u = T12.r00 * T12.ox + T12.r10 * T12.oy, v = T12.r01 * T12.ox + T12.r11 * T12.oy;
+    if (std::fabs(u) > s1.a + s2.a * ac + h2 * as + margin) return true;
+    return std::fabs(v) > h1 + s2.a * as + h2 * ac + margin;
+}
+
 // The bounding-circle test of egg_precheck (false: apart, nothing to solve),
 // then the frame.
 bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f);

@@ -52,6 +52,69 @@ static void test_extreme_grid(void **state) {
     assert_int_equal(mismatches, 0);
 }
 
+/* Where the eggs touch on their boxes' faces (tip to tip along the axes,
+   side by side at the widest points), a pair that overlaps by 1e-9 of b is
+   touching and one 1e-9 of b apart is not, in the pair queries and in the
+   batch, which agree to the bit: the batch's box test before the Newton
+   search (src/query.hpp) never drops a touching pair, at any size, shape or
+   distance from the origin (1e3 sizes: the 1e-9 stays above the rounding of
+   the coordinates). */
+static void test_box_faces(void **state) {
+    const double Ks[] = {0.0, 0.5, 0.999};
+    const double aspects[] = {1.0, 3.0, 20.0, 1.0 / 20.0};
+    const double scales[] = {1e-6, 1.0, 1e3};
+    const double offsets[] = {0.0, 1e3}; /* of the size: 1e-9 of b stays far above the coordinates' rounding */
+    size_t i, j, k, l;
+    int checked = 0;
+    (void)state;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 4; ++j)
+            for (k = 0; k < 3; ++k)
+                for (l = 0; l < 2; ++l) {
+                    int side, sign;
+                    egg_shape s[2];
+                    egg_metrics m[2];
+                    const double a1 = scales[k] * sqrt(aspects[j]), b1 = scales[k] / sqrt(aspects[j]);
+                    assert_int_equal(egg_shape_init(&s[0], a1, b1, Ks[i]), EGG_OK);
+                    assert_int_equal(egg_shape_init(&s[1], 0.7 * a1, 0.7 * b1, Ks[(i + 1) % 3]), EGG_OK);
+                    egg_shape_metrics(&s[0], &m[0]);
+                    egg_shape_metrics(&s[1], &m[1]);
+                    for (side = 0; side < 2; ++side)
+                        for (sign = -1; sign <= 1; sign += 2) {
+                            /* egg 1's geometric centre at (o, o); sign +1: overlap 1e-9 of b */
+                            const double o = offsets[l] * scales[k], eps = 1e-9 * 0.7 * fmin(b1, a1);
+                            egg_pose q[2];
+                            egg_pair pr = {0, 1};
+                            int shape_of[2] = {0, 1}, touching, count;
+                            egg_contact c, batch;
+                            q[0].x = o + s[0].xc;
+                            q[0].y = o;
+                            q[0].theta = 0.0;
+                            if (side == 0) { /* tip to tip: egg 2 turned round, beyond egg 1's tip */
+                                const double gx = o + s[0].a + s[1].a - sign * eps;
+                                q[1].x = gx - s[1].xc;
+                                q[1].y = o;
+                                q[1].theta = 3.141592653589793;
+                            } else { /* side by side, widest points facing */
+                                q[1].x = o + m[0].xm - m[1].xm + s[1].xc;
+                                q[1].y = o + m[0].bmax + m[1].bmax - sign * eps;
+                                q[1].theta = 0.0;
+                            }
+                            assert_int_equal(egg_touching(&s[0], &q[0], &s[1], &q[1], NULL, &touching), EGG_OK);
+                            assert_int_equal(touching, sign > 0);
+                            assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
+                            assert_int_equal(c.touching, sign > 0);
+                            assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, EGG_LEVEL_CONTACT,
+                                                                NULL, 1, NULL, &batch, 1, &count, NULL),
+                                             EGG_OK);
+                            assert_int_equal(count, sign > 0);
+                            if (count) assert_memory_equal(&batch, &c, sizeof c);
+                            checked++;
+                        }
+                }
+    print_message("box faces: %d placements\n", checked);
+}
+
 /* Named configurations against the reference and the GSL path: coincident
    poses, one egg inside the other, tip to tip, blunt to blunt, a tip into
    the flank by the blunt end, and a graze past the ghost zone at K near 1
@@ -252,6 +315,7 @@ static void test_scaling(void **state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_extreme_grid),
+        cmocka_unit_test(test_box_faces),
         cmocka_unit_test(test_named_configurations),
         cmocka_unit_test(test_slide_through_contact),
         cmocka_unit_test(test_rotate_through_contact),
