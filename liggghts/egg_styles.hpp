@@ -53,10 +53,12 @@ public:
     double *theta() const;  // per-atom angle, owned and ghost atoms
 
     // the last compute(): candidate pairs (local indices, the lower atom ID
-    // first), and for each touching one its index in `pairs` and its contact
+    // first), and for each of its last_count() touching ones its index in
+    // `pairs` and its contact
     const std::vector<egg_pair> &last_pairs() const { return pairs_; }
-    const std::vector<int> &last_which() const { return which_; }
-    const std::vector<egg_contact> &last_contacts() const { return contacts_; }
+    int last_count() const { return ncontacts_; }
+    const int *last_which() const { return which_.data(); }
+    const egg_contact *last_contacts() const { return contacts_.data(); }
     const std::vector<egg_pose> &last_poses() const { return poses_; }
     const std::vector<int> &last_shape_of() const { return shape_of_; }
     const std::vector<egg_shape> &shapes() const { return shapes_; }
@@ -85,6 +87,7 @@ private:
     std::vector<egg_pair> pairs_;
     std::vector<int> which_;
     std::vector<egg_contact> contacts_;
+    int ncontacts_ = 0;
     int contact_count_ = 0;
     double largest_overlap_ = 0.0;
 };

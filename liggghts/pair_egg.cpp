@@ -249,8 +249,12 @@ void PairEgg::contacts()
         }
     }
     const int npairs = static_cast<int>(pairs_.size());
-    which_.resize(npairs);
-    contacts_.resize(npairs);
+    // grown, never shrunk: value-initialising them every step would cost more
+    // than the contacts of a granular gas
+    if (static_cast<int>(contacts_.size()) < npairs) {
+        which_.resize(npairs);
+        contacts_.resize(npairs);
+    }
     int count = 0;
     const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_TOUCHING;
     const int status = egg_batch_contacts(nall, shapes_.data(), static_cast<int>(shapes_.size()), shape_of_.data(),
@@ -261,8 +265,7 @@ void PairEgg::contacts()
                                 egg_strerror(status) + " (a position or angle not finite?)";
         error->one(FLERR, msg.c_str());
     }
-    which_.resize(count);
-    contacts_.resize(count);
+    ncontacts_ = count;
     if (definition_ == ContactDefinition::DEPTH)
         for (int k = 0; k < count; k++) {
             const egg_pair &p = pairs_[which_[k]];
@@ -291,9 +294,8 @@ void PairEgg::compute(int eflag, int vflag)
     contact_count_ = 0;
     largest_overlap_ = 0.0;
 
-    for (size_t k = 0; k < contacts_.size(); k++) {
+    for (int k = 0; k < ncontacts_; k++) {
         const egg_contact &c = contacts_[k];
-        if (!c.touching) continue;
         const int i = pairs_[which_[k]].i, j = pairs_[which_[k]].j;
         const Body bi = {{x[i][0], x[i][1]}, {v[i][0], v[i][1]}, omega[i][2]};
         const Body bj = {{x[j][0], x[j][1]}, {v[j][0], v[j][1]}, omega[j][2]};

@@ -328,7 +328,7 @@ void library()
                        which.data(), contacts.data(), static_cast<int>(all.size()), &count, nullptr);
     // the pair style's, by the IDs of the pair
     std::map<std::pair<int, int>, egg_contact> style;
-    for (size_t k = 0; k < pair->last_which().size(); k++) {
+    for (int k = 0; k < pair->last_count(); k++) {
         const egg_pair &p = pair->last_pairs()[pair->last_which()[k]];
         style[{atom->tag[p.i], atom->tag[p.j]}] = pair->last_contacts()[k];
     }
