@@ -8,7 +8,8 @@
 //   host_check ranks     (under mpirun -np 2) the same settling run on 2 ranks
 //                        and on 1 rank
 //   host_check library   the pair style's contacts and forces against
-//                        egg_batch_contacts and the force law, by hand
+//                        egg_batch_contacts (contact gp) or egg_penetration_query
+//                        (contact depth) and the force law, by hand
 //
 // Exit status 0 when every check holds; each prints what it measured.
 #include <fcntl.h>
@@ -108,9 +109,10 @@ State gather(Instance &in)
 // pair that has come apart until the next build (and reuses it if the pair
 // touches again before), where pair_style egg drops it at once; with a build
 // every step the two rules are one.
-std::string circle_scene()
+std::string circle_scene(bool walls = false)
 {
-    return "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary p p p\nnewton off\n"
+    return std::string("dimension 2\nunits si\natom_style sphere\natom_modify map array\n") +
+           (walls ? "boundary f f p\n" : "boundary p p p\n") + "newton off\n"
            "communicate single vel yes\n"
            "region box block 0 0.03 0 0.03 -0.001 0.001 units box\ncreate_box 1 box\n"
            "neighbor 0.0004 bin\nneigh_modify delay 0 every 1 check no\n"
@@ -121,6 +123,15 @@ std::string circle_scene()
            "variable vx atom 0.4*sin(id*1.7)\nvariable vy atom 0.4*cos(id*2.3)\nvariable wz atom 300*sin(id*0.9)\n"
            "set group all vx v_vx vy v_vy omegaz v_wz\n";
 }
+
+// walls on the four sides (circle_scene(true)): LIGGGHTS' primitive walls
+// and fix wall/egg
+const char *gran_walls =
+    "fix wx0 all wall/gran model hooke/stiffness tangential history primitive type 1 xplane 0.0\n"
+    "fix wx1 all wall/gran model hooke/stiffness tangential history primitive type 1 xplane 0.03\n"
+    "fix wy0 all wall/gran model hooke/stiffness tangential history primitive type 1 yplane 0.0\n"
+    "fix wy1 all wall/gran model hooke/stiffness tangential history primitive type 1 yplane 0.03\n";
+const char *egg_walls = "fix walls all wall/egg xplane 0.0 0.03 yplane 0.0 0.03\n";
 
 std::string gran_style(double mu)
 {
@@ -189,6 +200,32 @@ void circles()
             check(df <= 1e-10 * fscale && dt <= 1e-10 * tscale && fscale > 0 && tscale > 0, what);
         }
     }
+    // 2. the same in a box with four walls: fix wall/egg against LIGGGHTS'
+    // primitive walls (fix wall/gran, the same model)
+    {
+        Instance gran(MPI_COMM_WORLD), egg(MPI_COMM_WORLD);
+        gran.run(circle_scene(true) + gran_style(0.5) + gran_walls);
+        egg.run(circle_scene(true) + egg_style(0.5) + egg_walls);
+        int done = 0;
+        for (int steps : {20, 100, 400}) {
+            gran.run("run " + std::to_string(steps - done));
+            egg.run("run " + std::to_string(steps - done));
+            done = steps;
+            const State g = gather(gran), e = gather(egg);
+            double fscale = 0, tscale = 0;
+            const double df = largest_difference(e, g, 5, 7, &fscale);
+            const double dt = largest_difference(e, g, 7, 8, &tscale);
+            int on_wall = 0;  // circles pressed into a wall now
+            for (const auto &kv : e.atoms)
+                for (int d = 0; d < 2; d++) on_wall += kv.second[d] < 1e-3 || kv.second[d] > 0.03 - 1e-3;
+            char what[256];
+            std::snprintf(what, sizeof what,
+                          "circles and walls, after %d steps (%d circles on a wall): forces differ by %.2e of the "
+                          "largest (%.3g N), torques by %.2e (of %.3g N m); allowed 1e-10",
+                          steps, on_wall, df / fscale, fscale, dt / tscale, tscale);
+            check(df <= 1e-10 * fscale && dt <= 1e-10 * tscale && fscale > 0 && tscale > 0 && on_wall > 0, what);
+        }
+    }
 }
 
 void circles_run()
@@ -222,7 +259,7 @@ void circles_run()
 // box with walls.  The atoms are made one by one, so that their IDs (and the
 // types and angles that follow from the IDs) do not depend on the number of
 // ranks, as create_atoms on a region's IDs do.
-std::string settle_scene()
+std::string settle_scene(const char *contact = "gp")
 {
     std::string in =
         "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary f f p\nnewton off\n"
@@ -238,7 +275,7 @@ std::string settle_scene()
         }
     return in +
            "variable kind atom 1+id-3*floor(id/3)\nset group all type v_kind\n"
-           "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5\n"
+           "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5 contact " + contact + "\n"
            "pair_coeff 1 1 0.0010 0.0007 0.30\npair_coeff 2 2 0.0011 0.0005 0.00\npair_coeff 3 3 0.0009 0.0007 0.80\n"
            "fix integrate all nve/egg density 2500\nfix walls all wall/egg xplane 0.0 0.05 yplane 0.0 NULL\n"
            "fix gravity all gravity 9.81 vector 0.0 -1.0 0.0\nfix plane all enforce2d\nrun 0\n"
@@ -302,10 +339,11 @@ void ranks()
 
 // ---- library: the pair style against egg_batch_contacts and the force law ----
 
-void library()
+void library(const char *contact)
 {
+    const bool depth = std::strcmp(contact, "depth") == 0;
     Instance in(MPI_COMM_WORLD);
-    in.run(settle_scene() + "run 3000\nunfix gravity\nunfix walls\nrun 0");
+    in.run(settle_scene(contact) + "run 3000\nunfix gravity\nunfix walls\nrun 0");
     Atom *atom = in.lmp->atom;
     auto *pair = static_cast<egg_host::PairEgg *>(in.lmp->force->pair);
     const int n = atom->nlocal;
@@ -324,8 +362,15 @@ void library()
     std::vector<egg_contact> contacts(all.size());
     int count = 0;
     egg_batch_contacts(n, pair->shapes().data(), static_cast<int>(pair->shapes().size()), shape_of.data(),
-                       poses.data(), all.data(), static_cast<int>(all.size()), EGG_LEVEL_CONTACT, &pair->options(), 1,
-                       which.data(), contacts.data(), static_cast<int>(all.size()), &count, nullptr);
+                       poses.data(), all.data(), static_cast<int>(all.size()),
+                       depth ? EGG_LEVEL_TOUCHING : EGG_LEVEL_CONTACT, &pair->options(), 1, which.data(),
+                       contacts.data(), static_cast<int>(all.size()), &count, nullptr);
+    if (depth)  // the true depth of each touching pair
+        for (int k = 0; k < count; k++) {
+            const egg_pair &p = all[which[k]];
+            egg_penetration_query(&pair->shapes()[shape_of[p.i]], &poses[p.i], &pair->shapes()[shape_of[p.j]],
+                                  &poses[p.j], &pair->options(), &contacts[k]);
+        }
     // the pair style's, by the IDs of the pair
     std::map<std::pair<int, int>, egg_contact> style;
     for (int k = 0; k < pair->last_count(); k++) {
@@ -364,8 +409,9 @@ void library()
     }
     char what[300];
     std::snprintf(what, sizeof what,
-                  "library: %d touching pairs of %zu (all pairs of %d eggs); the pair style found %zu, %d of them the same to the bit",
-                  count, all.size(), n, style.size(), same);
+                  "library, contact %s: %d touching pairs of %zu (all pairs of %d eggs); the pair style found %zu, %d "
+                  "of them the same to the bit",
+                  contact, count, all.size(), n, style.size(), same);
     check(count > n && same == count && static_cast<int>(style.size()) == count, what);
     double df = 0, dt = 0, fs = 0, ts = 0;
     for (int i = 0; i < n; i++) {
@@ -375,9 +421,9 @@ void library()
         ts = std::max(ts, std::fabs(f[3 * i + 2]));
     }
     std::snprintf(what, sizeof what,
-                  "library: forces equal the force law to %.2e of the largest, torques to %.2e (%d contacts with a "
-                  "spring); allowed 1e-13 (summation order)",
-                  df / fs, dt / ts, with_spring);
+                  "library, contact %s: forces equal the force law to %.2e of the largest, torques to %.2e (%d "
+                  "contacts with a spring); allowed 1e-13 (summation order)",
+                  contact, df / fs, dt / ts, with_spring);
     check(df <= 1e-13 * fs && dt <= 1e-13 * ts && with_spring > 0, what);
 }
 
@@ -389,18 +435,19 @@ int main(int argc, char **argv)
     int me;
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     const std::string what = argc > 1 ? argv[1] : "";
-    // LIGGGHTS' granular styles, run inside a program of ours, print pages of
-    // warnings of duplicate entries in their style tables to stderr (the
-    // tables are filled twice; harmless); our results go to stdout
-    if (what == "circles" || what == "circles-run") {
-        const int null = open("/dev/null", O_WRONLY);
-        dup2(null, 2);
-        close(null);
-    }
+    // a second LIGGGHTS instance in one process prints pages of warnings of
+    // duplicate entries in LIGGGHTS' style tables to stderr (the tables are
+    // filled twice; harmless); every check here makes two, and reports on stdout
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 2);
+    close(null);
     if (what == "circles") circles();
     else if (what == "circles-run") circles_run();
     else if (what == "ranks") ranks();
-    else if (what == "library") library();
+    else if (what == "library") {
+        library("gp");
+        library("depth");
+    }
     else {
         if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library\n");
         failures = 1;
