@@ -44,6 +44,9 @@ PairEgg::PairEgg(LAMMPS *lmp) : Pair(lmp)
 {
     single_enable = 0;
     no_virial_fdotr_compute = 1;
+    // restart files hold no shapes or force law: give pair_style and
+    // pair_coeff again after read_restart (the angles are in the file)
+    restartinfo = 0;
     egg_options_default(&options_);
 }
 
@@ -104,7 +107,10 @@ void PairEgg::settings(int narg, char **arg)
         } else if (std::strcmp(key, "tol") == 0) {
             options_.tol = positive_number(error, style, key, value, false);
         } else if (std::strcmp(key, "max_iter") == 0) {
-            options_.max_iter = static_cast<int>(positive_number(error, style, key, value, false));
+            const double n = positive_number(error, style, key, value, false);
+            if (n < 1 || n > 100000 || n != std::floor(n))
+                error->all(FLERR, "pair_style egg: max_iter must be a whole number from 1 to 100000");
+            options_.max_iter = static_cast<int>(n);
         } else {
             const std::string msg = std::string(style) + ": unknown keyword '" + key +
                                     "' (kn kt gamman gammat mu contact tangential tol max_iter)";

@@ -66,5 +66,8 @@ scene "dimension 2" "$good_pair" "pair_coeff 1 2 0.001 0.0007 0.3
 pair_coeff 2 2 0.001 0.0007 0.3" > shape_of_a_type_pair.in
 case_ shape_of_a_type_pair "same types twice"
 
+scene "dimension 2" "$good_pair max_iter 1e9" "$good_shapes" > max_iter_too_large.in
+case_ max_iter_too_large "max_iter must be a whole number"
+
 [ $failures -eq 0 ] || { echo "$failures case(s) failed"; exit 1; }
 echo "all cases refused as they should be"
