@@ -9,6 +9,7 @@
 #   make host-bench  the LIGGGHTS host's scaling (1e4, 1e5 eggs; 1, 2 ranks)
 #   make lib       static and shared library with only a compiler, GSL and make
 #   make examples  the C examples, against the plain-make library
+#   make host      the LIGGGHTS host (liggghts-egg, egg-svg) without CMake
 #   make install   PREFIX=/usr/local (DESTDIR is honoured)
 #
 # `make lib` is for codes that vendor src/ and include/ into a plain-make
@@ -70,7 +71,7 @@ STATIC := $(BUILD)/lib/libeggcontact.a
 SONAME := libeggcontact.so.$(VERSION_MAJOR)
 SHARED := $(BUILD)/lib/libeggcontact.so.$(VERSION)
 
-.PHONY: all lib examples demo host-demo host-bench test bench install clean deps sanitize fuzz
+.PHONY: all lib examples host demo host-demo host-bench test bench install clean deps sanitize fuzz
 .DELETE_ON_ERROR:
 
 all: lib
@@ -108,6 +109,23 @@ $(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce
 	@mkdir -p $(@D)
 	$(FC) $(FFLAGS) -I$(MODDIR) -J $(BUILD)/examples examples/fortran/pairforce.f examples/fortran/settle.f90 \
 	    -o $@ $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lstdc++ -lm
+
+# the LIGGGHTS host without CMake (make host): liggghts-egg and egg-svg,
+# linked with the static library, against Debian's LIGGGHTS
+MPICXX ?= mpicxx
+LIGGGHTS_INCLUDE ?= /usr/include/liggghts
+HOST_STYLES := liggghts/register.cpp liggghts/pair_egg.cpp liggghts/fix_egg_history.cpp liggghts/fix_nve_egg.cpp \
+               liggghts/fix_wall_egg.cpp
+host: $(BUILD)/host/liggghts-egg $(BUILD)/host/egg-svg
+
+$(BUILD)/host/liggghts-egg: liggghts/driver.cpp $(HOST_STYLES) $(wildcard liggghts/*.hpp) $(STATIC)
+	@mkdir -p $(@D)
+	$(MPICXX) -std=c++17 $(CXXFLAGS) -Wall -Wextra -DOMPI_SKIP_MPICXX -isystem $(LIGGGHTS_INCLUDE) -Iinclude -Iliggghts \
+	    liggghts/driver.cpp $(HOST_STYLES) -o $@ $(STATIC) -lliggghts $(GSL_LIBS) $(OPENMP_LIBS) -lm
+
+$(BUILD)/host/egg-svg: liggghts/egg_svg.cpp $(STATIC)
+	@mkdir -p $(@D)
+	$(CXX) -std=c++17 $(CXXFLAGS) -Wall -Wextra -Iinclude $< -o $@ $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lm
 
 deps:
 	@sh scripts/install-deps
