@@ -309,6 +309,56 @@ static void test_normal_as_overlap_vanishes(void **state) {
     }
 }
 
+/* Circles: the normal is the line of centres to 1e-15 at every overlap from
+   1e-12 to 0.5 of the smaller radius, against each other (whatever the pose
+   angles, near the origin and 1e3 radii from it) and against a wall (the
+   wall's normal), though P1 - P2 cancels at small overlaps. */
+static void test_circle_normals(void **state) {
+    const double offsets[] = {0.0, 1e3};
+    egg_shape big, small;
+    test_rng r = {97};
+    double worst = 0.0, worst_wall = 0.0;
+    int k, l, m, n = 0;
+    (void)state;
+    assert_int_equal(egg_shape_init(&big, 1.0, 1.0, 0.0), EGG_OK);
+    assert_int_equal(egg_shape_init(&small, 0.6, 0.6, 0.0), EGG_OK);
+    for (k = 0; k <= 11; ++k) /* overlap 0.5 * 10^-k of the smaller radius */
+        for (l = 0; l < 2; ++l)
+            for (m = 0; m < 8; ++m) {
+                const double h = 0.6 * 0.5 * pow(10.0, -k), phi = rng_range(&r, 0.0, 6.283185307179586);
+                egg_pose q1, q2;
+                egg_contact c, w;
+                long double dx, dy, len;
+                double wall_n[2], origin[2];
+                q1.x = offsets[l] + rng_range(&r, -1.0, 1.0);
+                q1.y = -offsets[l];
+                q1.theta = rng_range(&r, -3.2, 3.2);
+                q2.x = q1.x + (1.6 - h) * cos(phi);
+                q2.y = q1.y + (1.6 - h) * sin(phi);
+                q2.theta = rng_range(&r, -3.2, 3.2);
+                assert_int_equal(egg_contact_query(&big, &q1, &small, &q2, NULL, &c), EGG_OK);
+                assert_int_equal(c.touching, 1);
+                /* the line of centres of the poses as stored, in long double */
+                dx = (long double)q2.x - q1.x;
+                dy = (long double)q2.y - q1.y;
+                len = sqrtl(dx * dx + dy * dy);
+                worst = fmax(worst, (double)fmaxl(fabsl(c.normal[0] - dx / len), fabsl(c.normal[1] - dy / len)));
+                /* a wall through the point at distance 1 - h from q1, facing it */
+                wall_n[0] = -cos(phi);
+                wall_n[1] = -sin(phi);
+                origin[0] = q1.x + (1.0 - h) * cos(phi);
+                origin[1] = q1.y + (1.0 - h) * sin(phi);
+                assert_int_equal(egg_wall_query(&big, &q1, origin, wall_n, NULL, &w), EGG_OK);
+                assert_int_equal(w.touching, 1);
+                worst_wall = fmax(worst_wall, fmax(fabs(w.normal[0] + wall_n[0]), fabs(w.normal[1] + wall_n[1])));
+                n++;
+            }
+    print_message("circle normals: %d pairs, worst deviation from the line of centres %.2e, from the wall's %.2e\n",
+                  n, worst, worst_wall);
+    assert_true(worst <= 1e-15);
+    assert_true(worst_wall <= 1e-15);
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, zero, junk, edited;
     egg_pose q = {0.0, 0.0, 0.0}, q2 = {0.5, 0.0, 0.0}, qnan = {NAN, 0.0, 0.0}, qinf = {0.0, INFINITY, 0.0};
@@ -394,6 +444,7 @@ int main(void) {
         cmocka_unit_test(test_ghost_zone),
         cmocka_unit_test(test_touching_and_precheck),
         cmocka_unit_test(test_normal_as_overlap_vanishes),
+        cmocka_unit_test(test_circle_normals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
