@@ -1,7 +1,8 @@
 #!/bin/sh
 # Install the built tree into a temporary prefix, then build and run programs
-# against it the three ways users do: CMake find_package, pkg-config, and
-# gfortran with the installed module.
+# against it the three ways users do, with the README's link lines (rpath
+# included): CMake find_package, pkg-config, and gfortran with the installed
+# module.
 #   run.sh BUILD_DIR SOURCE_DIR
 set -eu
 build=$1
@@ -11,7 +12,8 @@ trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
 libdir=$(dirname "$(find "$prefix" -name 'libeggcontact.so' | head -n 1)")
-export LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+# no LD_LIBRARY_PATH: the programs find the library by the rpath of the
+# README's own link lines
 
 # 1. CMake: find_package(eggcontact), shared and static targets
 cmake -S "$src/tests/consumers/cmake" -B "$tmp/cmake" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
@@ -21,16 +23,18 @@ cmake --build "$tmp/cmake" >/dev/null
 
 # 2. pkg-config
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
-cc "$src/tests/consumers/consumer.c" $(pkg-config --cflags --libs eggcontact) -o "$tmp/consumer_pc"
+cc "$src/tests/consumers/consumer.c" $(pkg-config --cflags --libs eggcontact) \
+    -Wl,-rpath,"$(pkg-config --variable=libdir eggcontact)" -o "$tmp/consumer_pc"
 "$tmp/consumer_pc"
 
 # 3. Fortran: the installed module and library, nothing else
 if [ -f "$prefix/include/eggcontact.mod" ]; then
-  gfortran -I"$prefix/include" "$src/tests/consumers/consumer.f90" -L"$libdir" -leggcontact -o "$tmp/consumer_f"
+  gfortran -I"$prefix/include" "$src/tests/consumers/consumer.f90" -L"$libdir" -Wl,-rpath,"$libdir" -leggcontact \
+      -o "$tmp/consumer_f"
   "$tmp/consumer_f"
   # and the legacy-style example
   gfortran -I"$prefix/include" "$src/examples/fortran/pairforce.f" "$src/examples/fortran/settle.f90" \
-      -L"$libdir" -leggcontact -o "$tmp/settle"
+      -L"$libdir" -Wl,-rpath,"$libdir" -leggcontact -o "$tmp/settle"
   "$tmp/settle" > "$tmp/settle.log"
   head -n 3 "$tmp/settle.log"
 fi
