@@ -110,49 +110,75 @@ add_library(eggcontact::eggcontact ALIAS eggcontact)
 add_library(eggcontact::eggcontact_static ALIAS eggcontact_static)
 
 # Install: libraries, header, module, CMake package, pkg-config file, all in
-# the GNUInstallDirs places.
-include(CMakePackageConfigHelpers)
-install(TARGETS eggcontact eggcontact_static EXPORT eggcontactTargets
+# the GNUInstallDirs places.  The CMake package and the pkg-config file come
+# from the templates that plain make's install fills in the same way
+# (cmake/*.in, eggcontact.pc.in), so that both installs give one tree.
+install(TARGETS eggcontact eggcontact_static
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/eggcontact.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(EGG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/eggcontact)
-install(EXPORT eggcontactTargets NAMESPACE eggcontact:: DESTINATION ${EGG_CMAKE_DIR})
-configure_package_config_file(cmake/eggcontactConfig.cmake.in ${CMAKE_BINARY_DIR}/eggcontactConfig.cmake
-                              INSTALL_DESTINATION ${EGG_CMAKE_DIR})
-write_basic_package_version_file(${CMAKE_BINARY_DIR}/eggcontactConfigVersion.cmake
-                                 COMPATIBILITY SameMajorVersion)
+set(EGG_VERSION ${PROJECT_VERSION})
+set(EGG_VERSION_MAJOR ${PROJECT_VERSION_MAJOR})
+# How an installed file in folder FROM names the lib and include folders:
+# through VAR, the prefix as the file finds it from its own place (UP, the
+# way from FROM to the prefix), when the install folders are relative to the
+# prefix; else by their absolute paths (UP is then empty).
+function(egg_install_paths from var up lib inc)
+  set(_up "")
+  if(NOT IS_ABSOLUTE "${from}")
+    file(RELATIVE_PATH _up "/root/${from}" "/root")
+    string(REGEX REPLACE "/$" "" _up "${_up}")
+  endif()
+  foreach(_dir LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${_dir}}")
+      set(_path_${_dir} "${CMAKE_INSTALL_${_dir}}")
+    else()
+      set(_path_${_dir} "\${${var}}/${CMAKE_INSTALL_${_dir}}")
+    endif()
+  endforeach()
+  set(${up} "${_up}" PARENT_SCOPE)
+  set(${lib} "${_path_LIBDIR}" PARENT_SCOPE)
+  set(${inc} "${_path_INCLUDEDIR}" PARENT_SCOPE)
+endfunction()
+egg_install_paths("${EGG_CMAKE_DIR}" _egg_prefix EGG_CONFIG_UP EGG_CONFIG_LIBDIR EGG_CONFIG_INCLUDEDIR)
+if(EGG_CONFIG_UP STREQUAL "")
+  set(EGG_CONFIG_UP ".")
+endif()
+# the OpenMP runtime by name (gomp), as plain make links it
+set(EGG_CONFIG_OPENMP "")
+set(_omp_names "")
+if(EGG_WITH_OPENMP)
+  foreach(_lib ${OpenMP_CXX_LIB_NAMES})
+    if(NOT _lib STREQUAL "pthread")  # (part of the C library since glibc 2.34)
+      list(APPEND _omp_names ${_lib})
+      string(APPEND EGG_CONFIG_OPENMP ";${_lib}")
+    endif()
+  endforeach()
+endif()
+configure_file(cmake/eggcontactConfig.cmake.in ${CMAKE_BINARY_DIR}/eggcontactConfig.cmake @ONLY)
+configure_file(cmake/eggcontactConfigVersion.cmake.in ${CMAKE_BINARY_DIR}/eggcontactConfigVersion.cmake @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/eggcontactConfig.cmake ${CMAKE_BINARY_DIR}/eggcontactConfigVersion.cmake
         DESTINATION ${EGG_CMAKE_DIR})
 # pkg-config: the same template as the Makefile's.  Relocatable: the prefix
 # is found from the .pc file's own place (${pcfiledir}), so an install with
 # `cmake --install --prefix P` anywhere works; an absolute libdir or
 # includedir is written as it is, a relative one joined to the prefix.
-if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+egg_install_paths("${CMAKE_INSTALL_LIBDIR}/pkgconfig" prefix _up EGG_PC_LIBDIR EGG_PC_INCLUDEDIR)
+if(_up STREQUAL "")
   set(EGG_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
 else()
-  file(RELATIVE_PATH _up "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/root")
-  string(REGEX REPLACE "/$" "" _up "${_up}")
   set(EGG_PC_PREFIX "\${pcfiledir}/${_up}")
 endif()
-foreach(_dir LIBDIR INCLUDEDIR)
-  if(IS_ABSOLUTE "${CMAKE_INSTALL_${_dir}}")
-    set(EGG_PC_${_dir} "${CMAKE_INSTALL_${_dir}}")
-  else()
-    set(EGG_PC_${_dir} "\${prefix}/${CMAKE_INSTALL_${_dir}}")
-  endif()
-endforeach()
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/eggcontact.pc.in _pc)
 string(REPLACE "@PREFIX@" "${EGG_PC_PREFIX}" _pc "${_pc}")
 string(REPLACE "@LIBDIR@" "${EGG_PC_LIBDIR}" _pc "${_pc}")
 string(REPLACE "@INCLUDEDIR@" "${EGG_PC_INCLUDEDIR}" _pc "${_pc}")
 string(REPLACE "@VERSION@" "${PROJECT_VERSION}" _pc "${_pc}")
 set(_omp_libs "")
-if(EGG_WITH_OPENMP)
-  foreach(_lib ${OpenMP_CXX_LIB_NAMES})
-    string(APPEND _omp_libs " -l${_lib}")
-  endforeach()
-endif()
+foreach(_lib ${_omp_names})
+  string(APPEND _omp_libs " -l${_lib}")
+endforeach()
 string(REPLACE "@OPENMP_LIBS@" "${_omp_libs}" _pc "${_pc}")
 file(WRITE ${CMAKE_BINARY_DIR}/eggcontact.pc "${_pc}")
 install(FILES ${CMAKE_BINARY_DIR}/eggcontact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

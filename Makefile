@@ -17,6 +17,7 @@
 
 PREFIX ?= /usr/local
 LIBDIR ?= $(PREFIX)/lib
+BINDIR ?= $(PREFIX)/bin
 INCLUDEDIR ?= $(PREFIX)/include
 BUILD ?= build
 CMAKE_BUILD ?= $(BUILD)/cmake
@@ -198,16 +199,47 @@ fuzz: deps
 	    if [ $$st -ne 0 ]; then tail -n 40 $(BUILD)/fuzz/log; echo "fuzz: FAILED (exit $$st)"; exit 1; fi; \
 	    grep -E "^Done|number_of_executed_units" $(BUILD)/fuzz/log; echo "fuzz: no crash, sanitizer report, hang or broken result"
 
-install: lib
-	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig
+# The same tree as CMake's install (a test compares them): the CMake package
+# and the pkg-config file from the same templates, relocatable when LIBDIR
+# and INCLUDEDIR are PREFIX's lib and include (the default), else with the
+# absolute paths.
+ifeq ($(LIBDIR)$(INCLUDEDIR),$(PREFIX)/lib$(PREFIX)/include)
+PC_PREFIX := $${pcfiledir}/../..
+PC_LIBDIR := $${prefix}/lib
+PC_INCLUDEDIR := $${prefix}/include
+CONFIG_UP := ../../..
+CONFIG_LIBDIR := $${_egg_prefix}/lib
+CONFIG_INCLUDEDIR := $${_egg_prefix}/include
+else
+PC_PREFIX := $(PREFIX)
+PC_LIBDIR := $(LIBDIR)
+PC_INCLUDEDIR := $(INCLUDEDIR)
+CONFIG_UP := .
+CONFIG_LIBDIR := $(LIBDIR)
+CONFIG_INCLUDEDIR := $(INCLUDEDIR)
+endif
+CONFIG_OPENMP := $(if $(OPENMP_LIBS),;gomp)
+# the LIGGGHTS host's programs too, where LIGGGHTS and MPI are (as CMake)
+HAVE_LIGGGHTS := $(shell test -f $(LIGGGHTS_INCLUDE)/lammps.h && command -v $(MPICXX) >/dev/null 2>&1 && echo yes)
+install: lib $(if $(HAVE_LIGGGHTS),host)
+	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(LIBDIR)/cmake/eggcontact
 	install -m 644 include/eggcontact.h $(DESTDIR)$(INCLUDEDIR)/
 	if [ -f $(MODDIR)/eggcontact.mod ]; then install -m 644 $(MODDIR)/eggcontact.mod $(DESTDIR)$(INCLUDEDIR)/; fi
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
 	ln -sf libeggcontact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libeggcontact.so
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@LIBDIR@|$(LIBDIR)|' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|' \
-	    -e 's|@VERSION@|$(VERSION)|' -e 's|@OPENMP_LIBS@|$(if $(OPENMP_LIBS), $(OPENMP_LIBS))|' eggcontact.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/eggcontact.pc
+	sed -e 's|@PREFIX@|$(PC_PREFIX)|' -e 's|@LIBDIR@|$(PC_LIBDIR)|' -e 's|@INCLUDEDIR@|$(PC_INCLUDEDIR)|' \
+	    -e 's|@VERSION@|$(VERSION)|' -e 's|@OPENMP_LIBS@|$(if $(OPENMP_LIBS), $(OPENMP_LIBS))|' eggcontact.pc.in \
+	    > $(DESTDIR)$(LIBDIR)/pkgconfig/eggcontact.pc
+	sed -e 's|@EGG_CONFIG_UP@|$(CONFIG_UP)|' -e 's|@EGG_CONFIG_LIBDIR@|$(CONFIG_LIBDIR)|' \
+	    -e 's|@EGG_CONFIG_INCLUDEDIR@|$(CONFIG_INCLUDEDIR)|' -e 's|@EGG_CONFIG_OPENMP@|$(CONFIG_OPENMP)|' \
+	    -e 's|@EGG_VERSION@|$(VERSION)|g' -e 's|@EGG_VERSION_MAJOR@|$(VERSION_MAJOR)|g' cmake/eggcontactConfig.cmake.in \
+	    > $(DESTDIR)$(LIBDIR)/cmake/eggcontact/eggcontactConfig.cmake
+	sed -e 's|@EGG_VERSION@|$(VERSION)|g' -e 's|@EGG_VERSION_MAJOR@|$(VERSION_MAJOR)|g' cmake/eggcontactConfigVersion.cmake.in \
+	    > $(DESTDIR)$(LIBDIR)/cmake/eggcontact/eggcontactConfigVersion.cmake
+	if [ -x $(BUILD)/host/liggghts-egg ]; then install -d $(DESTDIR)$(BINDIR) && \
+	    install -m 755 $(BUILD)/host/liggghts-egg $(BUILD)/host/egg-svg $(DESTDIR)$(BINDIR)/; fi
 
 clean:
 	rm -rf $(BUILD)

@@ -81,7 +81,7 @@ if(EGG_WITH_FORTRAN)
 endif()
 
 # Packaging: consumers of the installed tree, exported symbols, ABI.
-add_test(NAME consumers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/run.sh ${CMAKE_BINARY_DIR}
+add_test(NAME consumers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/install.sh ${CMAKE_BINARY_DIR}
                                    ${PROJECT_SOURCE_DIR})
 add_test(NAME exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/symbols.sh
                                           $<TARGET_FILE:eggcontact>)

@@ -1,16 +1,13 @@
 #!/bin/sh
-# Install the built tree into a temporary prefix, then build and run programs
-# against it the three ways users do, with the README's link lines (rpath
-# included): CMake find_package, pkg-config, and gfortran with the installed
-# module.
-#   run.sh BUILD_DIR SOURCE_DIR
+# Build and run programs against an installed tree the three ways users do,
+# with the README's link lines (rpath included): CMake find_package,
+# pkg-config, and gfortran with the installed module.
+#   run.sh PREFIX SOURCE_DIR
 set -eu
-build=$1
+prefix=$1
 src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-prefix=$tmp/prefix
-cmake --install "$build" --prefix "$prefix" >/dev/null
 libdir=$(dirname "$(find "$prefix" -name 'libeggcontact.so' | head -n 1)")
 # no LD_LIBRARY_PATH: the programs find the library by the rpath of the
 # README's own link lines
@@ -38,4 +35,4 @@ if [ -f "$prefix/include/eggcontact.mod" ]; then
   "$tmp/settle" > "$tmp/settle.log"
   head -n 3 "$tmp/settle.log"
 fi
-echo "consumers: all built and ran"
+echo "consumers: all built and ran against $prefix"
