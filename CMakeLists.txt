@@ -187,6 +187,8 @@ if(EGG_WITH_FORTRAN)
   message(STATUS "eggcontact.mod for ${CMAKE_Fortran_COMPILER_ID} ${CMAKE_Fortran_COMPILER_VERSION}")
   install(FILES ${EGG_MODULE_DIR}/eggcontact.mod DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endif()
+# the module's source, for another Fortran compiler than the one above
+install(FILES fortran/eggcontact.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/eggcontact/fortran)
 
 include(CTest)
 add_subdirectory(examples)

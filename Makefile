@@ -18,6 +18,7 @@
 PREFIX ?= /usr/local
 LIBDIR ?= $(PREFIX)/lib
 BINDIR ?= $(PREFIX)/bin
+DATADIR ?= $(PREFIX)/share
 INCLUDEDIR ?= $(PREFIX)/include
 BUILD ?= build
 CMAKE_BUILD ?= $(BUILD)/cmake
@@ -225,6 +226,8 @@ install: lib $(if $(HAVE_LIGGGHTS),host)
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(LIBDIR)/cmake/eggcontact
 	install -m 644 include/eggcontact.h $(DESTDIR)$(INCLUDEDIR)/
 	if [ -f $(MODDIR)/eggcontact.mod ]; then install -m 644 $(MODDIR)/eggcontact.mod $(DESTDIR)$(INCLUDEDIR)/; fi
+	install -d $(DESTDIR)$(DATADIR)/eggcontact/fortran
+	install -m 644 fortran/eggcontact.f90 $(DESTDIR)$(DATADIR)/eggcontact/fortran/
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
 	ln -sf libeggcontact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)

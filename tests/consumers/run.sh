@@ -34,5 +34,11 @@ if [ -f "$prefix/include/eggcontact.mod" ]; then
       -L"$libdir" -Wl,-rpath,"$libdir" -leggcontact -o "$tmp/settle"
   "$tmp/settle" > "$tmp/settle.log"
   head -n 3 "$tmp/settle.log"
+  # the module built from its installed source, as for another compiler
+  mkdir "$tmp/own"
+  (cd "$tmp/own" && gfortran -c "$prefix/share/eggcontact/fortran/eggcontact.f90")
+  gfortran -I"$tmp/own" "$src/tests/consumers/consumer.f90" "$tmp/own/eggcontact.o" -L"$libdir" -Wl,-rpath,"$libdir" \
+      -leggcontact -o "$tmp/consumer_own"
+  "$tmp/consumer_own"
 fi
 echo "consumers: all built and ran against $prefix"
