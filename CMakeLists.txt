@@ -1,8 +1,10 @@
 cmake_minimum_required(VERSION 3.16)
 
-# The version has one source: the EGG_VERSION_* lines of the public header.
+# The version has one source: the EGG_VERSION_* lines of the public header
+# (configure runs again when it changes).
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/include/eggcontact.h" _egg_version_lines
      REGEX "^#define EGG_VERSION_(MAJOR|MINOR|PATCH) +[0-9]+")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS include/eggcontact.h)
 foreach(_part MAJOR MINOR PATCH)
   string(REGEX REPLACE ".*EGG_VERSION_${_part} +([0-9]+).*" "\\1" EGG_VERSION_${_part} "${_egg_version_lines}")
 endforeach()

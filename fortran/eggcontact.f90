@@ -17,12 +17,12 @@ module eggcontact
   private
 
   ! version (the header's EGG_VERSION_*)
-  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 0, EGG_VERSION_MINOR = 2, EGG_VERSION_PATCH = 0
+  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 0, EGG_VERSION_MINOR = 3, EGG_VERSION_PATCH = 0
   ! status codes
   integer(c_int), parameter, public :: EGG_OK = 0, EGG_EINVAL = 1, EGG_ENOCONV = 2, EGG_EMISMATCH = 3, &
                                        EGG_ERANGE = 4, EGG_ENOMEM = 5
   ! query levels of egg_batch_contacts
-  integer(c_int), parameter, public :: EGG_LEVEL_TOUCHING = 1, EGG_LEVEL_CONTACT = 2
+  integer(c_int), parameter, public :: EGG_LEVEL_TOUCHING = 1, EGG_LEVEL_CONTACT = 2, EGG_LEVEL_DEPTH = 3
   ! solvers
   integer(c_int), parameter, public :: EGG_SOLVER_NEWTON = 0, EGG_SOLVER_GSL = 1, EGG_SOLVER_CHECKED = 2
   ! shape kinds

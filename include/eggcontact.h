@@ -15,7 +15,7 @@
 
 /* The one source of the version: both build systems read these lines. */
 #define EGG_VERSION_MAJOR 0
-#define EGG_VERSION_MINOR 2
+#define EGG_VERSION_MINOR 3
 #define EGG_VERSION_PATCH 0
 
 #if defined(_WIN32) && defined(EGG_BUILD_SHARED)
@@ -47,6 +47,7 @@ extern "C" {
 /* Query levels of egg_batch_contacts. */
 #define EGG_LEVEL_TOUCHING 1 /* yes/no only, as egg_touching */
 #define EGG_LEVEL_CONTACT  2 /* the full contact, as egg_contact_query */
+#define EGG_LEVEL_DEPTH    3 /* the true depth, as egg_penetration_query (0.3.0) */
 
 /* Shape kinds (egg_shape.kind), chosen by egg_shape_init: each takes a
    cheaper contact path than the general egg. */
@@ -199,7 +200,8 @@ EGG_API int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const i
 /* Contacts of the candidate pairs pairs[0 .. npairs) (from egg_broad_phase
    or the caller's own neighbour list, any order).  For each touching pair,
    in the order of the list: contacts[k] is exactly what egg_contact_query
-   (level EGG_LEVEL_CONTACT) or egg_touching (EGG_LEVEL_TOUCHING: touching,
+   (level EGG_LEVEL_CONTACT), egg_penetration_query (EGG_LEVEL_DEPTH: touching
+   as the true depth has it) or egg_touching (EGG_LEVEL_TOUCHING: touching,
    status and iterations set, the rest zero) gives for the pair
    (shapes[shape_of[i]], poses[i]) and (shapes[shape_of[j]], poses[j]), and
    which[k] is its index in `pairs`.  *count is the number of touching

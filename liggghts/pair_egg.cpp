@@ -262,7 +262,7 @@ void PairEgg::contacts()
         contacts_.resize(npairs);
     }
     int count = 0;
-    const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_TOUCHING;
+    const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_DEPTH;
     const int status = egg_batch_contacts(nall, shapes_.data(), static_cast<int>(shapes_.size()), shape_of_.data(),
                                           poses_.data(), pairs_.data(), npairs, level, &options_, 1, which_.data(),
                                           contacts_.data(), npairs, &count, nullptr);
@@ -272,12 +272,6 @@ void PairEgg::contacts()
         error->one(FLERR, msg.c_str());
     }
     ncontacts_ = count;
-    if (definition_ == ContactDefinition::DEPTH)
-        for (int k = 0; k < count; k++) {
-            const egg_pair &p = pairs_[which_[k]];
-            egg_penetration_query(&shapes_[shape_of_[p.i]], &poses_[p.i], &shapes_[shape_of_[p.j]], &poses_[p.j],
-                                  &options_, &contacts_[k]);
-        }
 }
 
 void PairEgg::compute(int eflag, int vflag)

@@ -151,7 +151,8 @@ int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *s
     egg::Scene sc;
     egg::Settings set;
     if (!count || capacity < 0 || npairs < 0 || (npairs > 0 && !pairs) || threads < 0 ||
-        (level != EGG_LEVEL_TOUCHING && level != EGG_LEVEL_CONTACT) || !read_options(opt, &set) ||
+        (level != EGG_LEVEL_TOUCHING && level != EGG_LEVEL_CONTACT && level != EGG_LEVEL_DEPTH) ||
+        !read_options(opt, &set) ||
         !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
         return EGG_EINVAL;
     for (int k = 0; k < npairs; ++k) {
@@ -159,9 +160,10 @@ int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *s
         if (p.i < 0 || p.i >= n || p.j < 0 || p.j >= n || p.i == p.j) return EGG_EINVAL;
     }
     const egg::BatchOut out{which, contacts, capacity, count, stats};
-    return egg::batch_contacts(sc, pairs, npairs, set,
-                               level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching : egg::Level::kContact, threads,
-                               out);
+    const egg::Level lv = level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching
+                        : level == EGG_LEVEL_DEPTH  ? egg::Level::kDepth
+                                                    : egg::Level::kContact;
+    return egg::batch_contacts(sc, pairs, npairs, set, lv, threads, out);
 }
 
 const char *egg_strerror(int status) {

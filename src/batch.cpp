@@ -60,6 +60,18 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
 // The contact of pairs[k], slot k - begin of the chunk.
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                                 Level level, Chunk &ch) {
+    if (level == Level::kDepth) {  // the true depth, pair by pair
+        for (int k = begin; k < end; ++k) {
+            const int slot = k - begin;
+            const egg_shape &s1 = sc.shapes[sc.shape_of[pairs[k].i]], &s2 = sc.shapes[sc.shape_of[pairs[k].j]];
+            const egg_pose &q1 = sc.poses[pairs[k].i], &q2 = sc.poses[pairs[k].j];
+            ch.out[slot] = egg_contact{};
+            PairFrame f;
+            ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &f);
+            if (!ch.rejected[slot] && !boxes_apart(s1, s2, f.T12)) penetration_query(s1, q1, s2, q2, set, &ch.out[slot]);
+        }
+        return;
+    }
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
         ch.out[slot] = egg_contact{};

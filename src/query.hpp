@@ -39,6 +39,7 @@ struct Settings {
 enum class Level {
     kTouching,  // yes/no only: stop as soon as it is certain
     kContact,   // particular points, overlap, point, normal
+    kDepth,     // the true depth (penetration_query)
 };
 
 // The GSL path's Brent tolerance for a setting.

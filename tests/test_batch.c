@@ -142,6 +142,9 @@ static void check_batch(const test_scene *sc, const egg_pair *pairs, int np, int
         if (level == EGG_LEVEL_CONTACT) {
             assert_int_equal(egg_contact_query(s1, q1, s2, q2, opt, &one), EGG_OK);
             t = one.touching;
+        } else if (level == EGG_LEVEL_DEPTH) {
+            assert_int_equal(egg_penetration_query(s1, q1, s2, q2, opt, &one), EGG_OK);
+            t = one.touching;
         } else {
             assert_int_equal(egg_touching(s1, q1, s2, q2, opt, &t), EGG_OK);
         }
@@ -150,7 +153,9 @@ static void check_batch(const test_scene *sc, const egg_pair *pairs, int np, int
         assert_int_equal(which[m], k);
         assert_int_equal(c[m].touching, 1);
         assert_int_equal(c[m].status, EGG_OK);
-        if (level == EGG_LEVEL_CONTACT) {
+        if (level == EGG_LEVEL_DEPTH) {
+            assert_memory_equal(&c[m], &one, sizeof one);
+        } else if (level == EGG_LEVEL_CONTACT) {
             int f;
             assert_int_equal(c[m].iterations, one.iterations);
             /* == on purpose: the same bits (up to the sign of a zero) */
@@ -198,6 +203,27 @@ static void test_batch_equals_pair_by_pair(void **state) {
         check_batch(&sc, p, np, EGG_LEVEL_TOUCHING, NULL, 1);
         check_batch(&sc, p, np, EGG_LEVEL_CONTACT, NULL, 3);
         print_message("batch = pair by pair: scene %d, %d candidate pairs\n", (int)i, np);
+        free(p);
+        scene_free(&sc);
+    }
+}
+
+/* EGG_LEVEL_DEPTH: each touching pair's contact is egg_penetration_query's to
+   the bit (and the pairs it finds touching are the batch's), on crowded
+   polydisperse scenes, with 1 and 2 threads. */
+static void test_batch_depth(void **state) {
+    static const double spacings[] = {0.6, 0.4}; /* light; crowded, deep overlaps */
+    size_t i;
+    (void)state;
+    for (i = 0; i < 2; ++i) {
+        test_scene sc;
+        int np;
+        egg_pair *p;
+        assert_true(scene_make(&sc, 800, 8, 300 + i, 0.97, 3.5, spacings[i], 0.0));
+        p = broad(&sc, &np);
+        check_batch(&sc, p, np, EGG_LEVEL_DEPTH, NULL, 1);
+        check_batch(&sc, p, np, EGG_LEVEL_DEPTH, NULL, 2);
+        print_message("batch depth = pair by pair: scene %d, %d candidate pairs\n", (int)i, np);
         free(p);
         scene_free(&sc);
     }
@@ -342,6 +368,7 @@ static void test_bad_input(void **state) {
     assert_int_equal(BATCH(3, sh, 2, of, q, out_of_range, 1, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
     assert_int_equal(BATCH(3, sh, 2, of, q, neg, 1, EGG_LEVEL_CONTACT, NULL, 1, 4, &count), EGG_EINVAL);
     assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, 0, NULL, 1, 4, &count), EGG_EINVAL);
+    assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, 4, NULL, 1, 4, &count), EGG_EINVAL);
     assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, &bad, 1, 4, &count), EGG_EINVAL);
     assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, -1, 4, &count), EGG_EINVAL);
     assert_int_equal(BATCH(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, -4, &count), EGG_EINVAL);
@@ -379,6 +406,7 @@ int main(void) {
         cmocka_unit_test(test_broad_phase_polydisperse),
         cmocka_unit_test(test_broad_phase_margin),
         cmocka_unit_test(test_batch_equals_pair_by_pair),
+        cmocka_unit_test(test_batch_depth),
         cmocka_unit_test(test_batch_options),
         cmocka_unit_test(test_batch_threads),
         cmocka_unit_test(test_batch_buffer_too_small),

@@ -77,7 +77,8 @@ contains
     integer, parameter :: n = 6
     type(egg_shape) :: shapes(2)
     type(egg_pose) :: poses(n)
-    integer(c_int) :: shape_of(n), which(8), count, st, k, i, j
+    integer(c_int) :: shape_of(n), which(8), count, st, k, i, j, level
+    integer :: lv
     type(egg_pair) :: pairs(8), none(1)
     type(egg_contact) :: contacts(8), one
     type(egg_batch_stats) :: stats
@@ -95,15 +96,25 @@ contains
     do k = 1, count
       call check(pairs(k)%i < pairs(k)%j .and. pairs(k)%i >= 0 .and. pairs(k)%j < n, 'broad phase: 0-based pairs')
     end do
-    st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_CONTACT, threads=1, &
-                            which=which, contacts=contacts, capacity=8, count=k, stats=stats)
-    call check(st == EGG_OK .and. k > 0 .and. stats%touching == k .and. stats%pairs == count, 'batch contacts')
-    do j = 1, k
-      i = which(j) + 1
-      st = egg_contact_query(shapes(shape_of(pairs(i)%i + 1) + 1), poses(pairs(i)%i + 1), &
-                             shapes(shape_of(pairs(i)%j + 1) + 1), poses(pairs(i)%j + 1), out=one)
-      call check(one%touching == 1 .and. one%overlap == contacts(j)%overlap .and. &
-                 all(one%normal == contacts(j)%normal), 'batch contact = pair query')
+    ! the GP contact, then the true depth: each pair as its own query gives it
+    do lv = 1, 2
+      level = merge(EGG_LEVEL_CONTACT, EGG_LEVEL_DEPTH, lv == 1)
+      st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, level, threads=1, &
+                              which=which, contacts=contacts, capacity=8, count=k, stats=stats)
+      call check(st == EGG_OK .and. k > 0 .and. stats%touching == k .and. stats%pairs == count, 'batch contacts')
+      do j = 1, k
+        i = which(j) + 1
+        associate (s1 => shapes(shape_of(pairs(i)%i + 1) + 1), q1 => poses(pairs(i)%i + 1), &
+                   s2 => shapes(shape_of(pairs(i)%j + 1) + 1), q2 => poses(pairs(i)%j + 1))
+          if (lv == 1) then
+            st = egg_contact_query(s1, q1, s2, q2, out=one)
+          else
+            st = egg_penetration_query(s1, q1, s2, q2, out=one)
+          end if
+        end associate
+        call check(one%touching == 1 .and. one%overlap == contacts(j)%overlap .and. &
+                   all(one%normal == contacts(j)%normal), 'batch contact = pair query, at its level')
+      end do
     end do
     call egg_options_default(o)
     st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_TOUCHING, o, 2, &

@@ -8,8 +8,9 @@
 //   host_check ranks     (under mpirun -np 2) the same settling run on 2 ranks
 //                        and on 1 rank
 //   host_check library   the pair style's contacts and forces against
-//                        egg_batch_contacts (contact gp) or egg_penetration_query
-//                        (contact depth) and the force law, by hand
+//                        egg_batch_contacts over all pairs (contact gp) or
+//                        egg_penetration_query pair by pair (contact depth) and
+//                        the force law, by hand
 //
 // Exit status 0 when every check holds; each prints what it measured.
 #include <fcntl.h>
@@ -361,16 +362,19 @@ void library(const char *contact)
     std::vector<int> which(all.size());
     std::vector<egg_contact> contacts(all.size());
     int count = 0;
-    egg_batch_contacts(n, pair->shapes().data(), static_cast<int>(pair->shapes().size()), shape_of.data(),
-                       poses.data(), all.data(), static_cast<int>(all.size()),
-                       depth ? EGG_LEVEL_TOUCHING : EGG_LEVEL_CONTACT, &pair->options(), 1, which.data(),
-                       contacts.data(), static_cast<int>(all.size()), &count, nullptr);
-    if (depth)  // the true depth of each touching pair
-        for (int k = 0; k < count; k++) {
-            const egg_pair &p = all[which[k]];
+    if (depth) {  // the true depth of every pair, one at a time
+        for (size_t k = 0; k < all.size(); k++) {
+            const egg_pair &p = all[k];
             egg_penetration_query(&pair->shapes()[shape_of[p.i]], &poses[p.i], &pair->shapes()[shape_of[p.j]],
-                                  &poses[p.j], &pair->options(), &contacts[k]);
+                                  &poses[p.j], &pair->options(), &contacts[count]);
+            if (contacts[count].touching) which[count++] = static_cast<int>(k);
         }
+    } else {
+        egg_batch_contacts(n, pair->shapes().data(), static_cast<int>(pair->shapes().size()), shape_of.data(),
+                           poses.data(), all.data(), static_cast<int>(all.size()), EGG_LEVEL_CONTACT,
+                           &pair->options(), 1, which.data(), contacts.data(), static_cast<int>(all.size()), &count,
+                           nullptr);
+    }
     // the pair style's, by the IDs of the pair
     std::map<std::pair<int, int>, egg_contact> style;
     for (int k = 0; k < pair->last_count(); k++) {
