@@ -3,6 +3,7 @@
 // the box's edges drawn as walls.
 //
 //   egg-svg DUMP OUT.svg a1 b1 K1 [a2 b2 K2 ...]     (one shape per type)
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
