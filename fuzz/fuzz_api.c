@@ -19,7 +19,8 @@ typedef struct input {
     double wall[4];       /* origin, normal */
     double tol, check_tol;
     int32_t solver, max_iter;
-    uint8_t flags;        /* bit 0: pass options; bit 2: K = 1 - tiny; all bits: metrics (slow) */
+    uint8_t flags;        /* bit 0: pass options; 1: the batch at EGG_LEVEL_TOUCHING, 3: at EGG_LEVEL_DEPTH;
+                             2: K = 1 - tiny; all bits: metrics (slow) */
 } input;
 
 static int finite_contact(const egg_contact *c) {
@@ -44,9 +45,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     input in;
     egg_shape s1, s2;
     egg_options opt;
-    egg_contact c;
+    egg_contact c, depth;
     egg_pose q1, q2;
-    int st1, st2, st, t = 0, pre;
+    int st1, st2, st, dst, t = 0, pre;
     const egg_options *o;
     memset(&in, 0, sizeof in);
     memcpy(&in, data, size < sizeof in ? size : sizeof in);
@@ -81,9 +82,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     check_contact(st, &c);
     if (st != EGG_EINVAL && c.touching && pre == 0) abort(); /* a pre-check false negative */
     if ((st1 != EGG_OK || st2 != EGG_OK) && st != EGG_EINVAL) abort();
-    st = egg_penetration_query(&s1, &q1, &s2, &q2, o, &c);
-    check_contact(st, &c);
-    if (st != EGG_EINVAL && c.touching && pre == 0) abort(); /* a depth for eggs certainly apart */
+    dst = egg_penetration_query(&s1, &q1, &s2, &q2, o, &depth);
+    check_contact(dst, &depth);
+    if (dst != EGG_EINVAL && depth.touching && pre == 0) abort(); /* a depth for eggs certainly apart */
     st = egg_contact_query(&s1, &q1, &s2, &q2, o, &c);        /* (c again: the GP contact, for the batch below) */
     {   /* the same pair as a scene of two: the broad phase and the batch agree with it */
         const egg_shape shapes[2] = {s1, s2};
@@ -92,7 +93,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         egg_pair pairs[2];
         egg_contact bc[2];
         int which[2], np = -1, nc = -1, bst;
-        const int level = (in.flags & 2) ? EGG_LEVEL_TOUCHING : EGG_LEVEL_CONTACT;
+        const int level = (in.flags & 8) ? EGG_LEVEL_DEPTH : (in.flags & 2) ? EGG_LEVEL_TOUCHING : EGG_LEVEL_CONTACT;
         const int pst = egg_broad_phase(2, shapes, 2, shape_of, poses, 0.0, pairs, 2, &np);
         if ((st == EGG_EINVAL) != (pst == EGG_EINVAL) && o == NULL) abort();
         if (pst == EGG_OK && (np < 0 || np > 1 || (np == 1 && pre == 0))) abort();
@@ -106,6 +107,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 if (nc != c.touching || (nc == 1 && (bc[0].overlap != c.overlap || bc[0].normal[0] != c.normal[0])))
                     abort(); /* the batch is the pair query, bit for bit */
                 if (nc == 1) check_contact(bst, &bc[0]);
+            }
+            if (level == EGG_LEVEL_DEPTH && dst != EGG_EINVAL) {
+                if (nc != depth.touching || (nc == 1 && memcmp(&bc[0], &depth, sizeof depth) != 0))
+                    abort(); /* the depth level is the penetration query, bit for bit */
             }
         }
     }
