@@ -40,21 +40,17 @@ if(CMAKE_Fortran_COMPILER)
   enable_language(Fortran)
   set(EGG_HAVE_FORTRAN ON)
 endif()
-option(EGG_WITH_FORTRAN "Build the Fortran module eggcontact into the library" ${EGG_HAVE_FORTRAN})
+option(EGG_WITH_FORTRAN "Build the Fortran module eggcontact and its library eggcontact_fortran" ${EGG_HAVE_FORTRAN})
 set(EGG_MODULE_DIR ${CMAKE_BINARY_DIR}/fortran)
 
 set(EGG_SOURCES src/api.cpp src/batch.cpp src/broad_phase.cpp src/geometry.cpp src/gsl_solver.cpp src/penetration.cpp src/query.cpp)
-if(EGG_WITH_FORTRAN)
-  list(APPEND EGG_SOURCES fortran/eggcontact.f90)
-endif()
 
 # One set of objects, position independent, for both the shared and the static library.
 add_library(eggcontact_objects OBJECT ${EGG_SOURCES})
 set_target_properties(eggcontact_objects PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF
   POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  Fortran_MODULE_DIRECTORY ${EGG_MODULE_DIR})
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(eggcontact_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # -fno-exceptions: no exception can cross the C edge; -fno-math-errno: the
@@ -86,15 +82,9 @@ target_link_libraries(eggcontact PRIVATE GSL::gsl m)
 if(EGG_WITH_OPENMP)
   target_link_libraries(eggcontact PRIVATE OpenMP::OpenMP_CXX)
 endif()
-# only the egg_ functions (and the Fortran module's procedures) are exported:
-# hidden visibility in the sources, and nothing from static archives
+# only the egg_ functions are exported: hidden visibility in the sources,
+# and nothing from static archives
 target_link_options(eggcontact PRIVATE -Wl,--exclude-libs,ALL)
-if(EGG_WITH_FORTRAN)
-  # the module's own procedures need the Fortran runtime; Fortran users
-  # find eggcontact.mod beside the library's targets
-  target_link_libraries(eggcontact PRIVATE ${CMAKE_Fortran_IMPLICIT_LINK_LIBRARIES})
-  target_include_directories(eggcontact PUBLIC $<BUILD_INTERFACE:${EGG_MODULE_DIR}>)
-endif()
 
 add_library(eggcontact_static STATIC $<TARGET_OBJECTS:eggcontact_objects>)
 set_target_properties(eggcontact_static PROPERTIES OUTPUT_NAME eggcontact LINKER_LANGUAGE CXX)
@@ -111,13 +101,46 @@ endif()
 add_library(eggcontact::eggcontact ALIAS eggcontact)
 add_library(eggcontact::eggcontact_static ALIAS eggcontact_static)
 
+# The Fortran module in a library of its own (the convention of
+# netCDF-Fortran and HDF5), so that the C library needs no Fortran runtime:
+# Fortran codes link -leggcontact_fortran -leggcontact (or only -leggcontact:
+# the installed libeggcontact.so is a linker script that adds the Fortran
+# library to the programs that call the module).
+if(EGG_WITH_FORTRAN)
+  add_library(eggcontact_fortran_objects OBJECT fortran/eggcontact.f90)
+  set_target_properties(eggcontact_fortran_objects PROPERTIES
+    POSITION_INDEPENDENT_CODE ON Fortran_MODULE_DIRECTORY ${EGG_MODULE_DIR})
+  add_library(eggcontact_fortran SHARED $<TARGET_OBJECTS:eggcontact_fortran_objects>)
+  set_target_properties(eggcontact_fortran PROPERTIES
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} LINKER_LANGUAGE Fortran)
+  target_link_libraries(eggcontact_fortran PUBLIC eggcontact)
+  target_include_directories(eggcontact_fortran PUBLIC $<BUILD_INTERFACE:${EGG_MODULE_DIR}>)
+  add_library(eggcontact_fortran_static STATIC $<TARGET_OBJECTS:eggcontact_fortran_objects>)
+  set_target_properties(eggcontact_fortran_static PROPERTIES OUTPUT_NAME eggcontact_fortran LINKER_LANGUAGE Fortran)
+  target_link_libraries(eggcontact_fortran_static PUBLIC eggcontact_static)
+  target_include_directories(eggcontact_fortran_static PUBLIC $<BUILD_INTERFACE:${EGG_MODULE_DIR}>)
+  add_library(eggcontact::fortran ALIAS eggcontact_fortran)
+  add_library(eggcontact::fortran_static ALIAS eggcontact_fortran_static)
+endif()
+
 # Install: libraries, header, module, CMake package, pkg-config file, all in
 # the GNUInstallDirs places.  The CMake package and the pkg-config file come
 # from the templates that plain make's install fills in the same way
 # (cmake/*.in, eggcontact.pc.in), so that both installs give one tree.
-install(TARGETS eggcontact eggcontact_static
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(EGG_WITH_FORTRAN)
+  # libeggcontact.so, the name -leggcontact finds, is a linker script: the C
+  # library, and the Fortran one only for a program that calls the module
+  install(TARGETS eggcontact LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} NAMELINK_SKIP)
+  install(TARGETS eggcontact_fortran LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS eggcontact_fortran_static ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cmake/libeggcontact.so.in _script)
+  string(REPLACE "@EGG_VERSION_MAJOR@" "${PROJECT_VERSION_MAJOR}" _script "${_script}")
+  file(WRITE ${CMAKE_BINARY_DIR}/install/libeggcontact.so "${_script}")
+  install(FILES ${CMAKE_BINARY_DIR}/install/libeggcontact.so DESTINATION ${CMAKE_INSTALL_LIBDIR})
+else()
+  install(TARGETS eggcontact LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
+install(TARGETS eggcontact_static ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES include/eggcontact.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(EGG_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/eggcontact)
 set(EGG_VERSION ${PROJECT_VERSION})
@@ -172,18 +195,24 @@ if(_up STREQUAL "")
 else()
   set(EGG_PC_PREFIX "\${pcfiledir}/${_up}")
 endif()
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/eggcontact.pc.in _pc)
-string(REPLACE "@PREFIX@" "${EGG_PC_PREFIX}" _pc "${_pc}")
-string(REPLACE "@LIBDIR@" "${EGG_PC_LIBDIR}" _pc "${_pc}")
-string(REPLACE "@INCLUDEDIR@" "${EGG_PC_INCLUDEDIR}" _pc "${_pc}")
-string(REPLACE "@VERSION@" "${PROJECT_VERSION}" _pc "${_pc}")
 set(_omp_libs "")
 foreach(_lib ${_omp_names})
   string(APPEND _omp_libs " -l${_lib}")
 endforeach()
-string(REPLACE "@OPENMP_LIBS@" "${_omp_libs}" _pc "${_pc}")
-file(WRITE ${CMAKE_BINARY_DIR}/eggcontact.pc "${_pc}")
-install(FILES ${CMAKE_BINARY_DIR}/eggcontact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+set(_pc_files eggcontact)
+if(EGG_WITH_FORTRAN)
+  list(APPEND _pc_files eggcontact-fortran)
+endif()
+foreach(_name ${_pc_files})
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.pc.in _pc)
+  string(REPLACE "@PREFIX@" "${EGG_PC_PREFIX}" _pc "${_pc}")
+  string(REPLACE "@LIBDIR@" "${EGG_PC_LIBDIR}" _pc "${_pc}")
+  string(REPLACE "@INCLUDEDIR@" "${EGG_PC_INCLUDEDIR}" _pc "${_pc}")
+  string(REPLACE "@VERSION@" "${PROJECT_VERSION}" _pc "${_pc}")
+  string(REPLACE "@OPENMP_LIBS@" "${_omp_libs}" _pc "${_pc}")
+  file(WRITE ${CMAKE_BINARY_DIR}/${_name}.pc "${_pc}")
+  install(FILES ${CMAKE_BINARY_DIR}/${_name}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()
 if(EGG_WITH_FORTRAN)
   # .mod files are compiler-specific: this one is for the compiler named here
   message(STATUS "eggcontact.mod for ${CMAKE_Fortran_COMPILER_ID} ${CMAKE_Fortran_COMPILER_VERSION}")

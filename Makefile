@@ -63,22 +63,26 @@ EGG_CXXFLAGS += $(OPENMP)
 SOURCES := $(wildcard src/*.cpp)
 OBJECTS := $(patsubst src/%.cpp,$(BUILD)/obj/%.o,$(SOURCES))
 MODDIR := $(BUILD)/mod
-# the Fortran module goes into the same library when there is a compiler
-ifeq ($(HAVE_FC),yes)
-OBJECTS += $(BUILD)/obj/eggcontact_f.o
-FORTRAN_LIBS := -lgfortran
-FORTRAN_EXAMPLES := $(BUILD)/examples/settle
-endif
 STATIC := $(BUILD)/lib/libeggcontact.a
 SONAME := libeggcontact.so.$(VERSION_MAJOR)
 SHARED := $(BUILD)/lib/libeggcontact.so.$(VERSION)
+# the Fortran module in a library of its own when there is a compiler (the
+# C library needs no Fortran runtime)
+FORTRAN_OBJECT := $(BUILD)/obj/eggcontact_f.o
+FORTRAN_STATIC := $(BUILD)/lib/libeggcontact_fortran.a
+FORTRAN_SONAME := libeggcontact_fortran.so.$(VERSION_MAJOR)
+FORTRAN_SHARED := $(BUILD)/lib/libeggcontact_fortran.so.$(VERSION)
+ifeq ($(HAVE_FC),yes)
+FORTRAN_LIBRARIES := $(FORTRAN_STATIC) $(FORTRAN_SHARED)
+FORTRAN_EXAMPLES := $(BUILD)/examples/settle
+endif
 
 .PHONY: all lib examples host demo host-demo host-bench test bench install clean deps sanitize fuzz
 .DELETE_ON_ERROR:
 
 all: lib
 
-lib: $(STATIC) $(SHARED)
+lib: $(STATIC) $(SHARED) $(FORTRAN_LIBRARIES)
 
 $(BUILD)/obj/%.o: src/%.cpp $(wildcard src/*.hpp) include/eggcontact.h
 	@mkdir -p $(@D)
@@ -95,9 +99,20 @@ $(STATIC): $(OBJECTS)
 
 $(SHARED): $(OBJECTS)
 	@mkdir -p $(@D)
-	$(CXX) -shared -Wl,-soname,$(SONAME) -Wl,--exclude-libs,ALL -o $@ $^ $(GSL_LIBS) $(FORTRAN_LIBS) $(OPENMP_LIBS) -lm
+	$(CXX) -shared -Wl,-soname,$(SONAME) -Wl,--exclude-libs,ALL -o $@ $^ $(GSL_LIBS) $(OPENMP_LIBS) -lm
 	ln -sf libeggcontact.so.$(VERSION) $(BUILD)/lib/$(SONAME)
 	ln -sf $(SONAME) $(BUILD)/lib/libeggcontact.so
+
+$(FORTRAN_STATIC): $(FORTRAN_OBJECT)
+	@mkdir -p $(@D)
+	rm -f $@
+	ar rcs $@ $^
+
+$(FORTRAN_SHARED): $(FORTRAN_OBJECT) $(SHARED)
+	@mkdir -p $(@D)
+	$(FC) -shared -Wl,-soname,$(FORTRAN_SONAME) -o $@ $(FORTRAN_OBJECT) -L$(BUILD)/lib -leggcontact
+	ln -sf libeggcontact_fortran.so.$(VERSION) $(BUILD)/lib/$(FORTRAN_SONAME)
+	ln -sf $(FORTRAN_SONAME) $(BUILD)/lib/libeggcontact_fortran.so
 
 # the examples, linked statically so that they run from the build tree
 examples: $(BUILD)/examples/contact_demo $(BUILD)/examples/scene_demo $(FORTRAN_EXAMPLES)
@@ -107,10 +122,10 @@ $(BUILD)/examples/%: examples/%.c $(STATIC)
 	$(CC) $(CFLAGS) -Iinclude $< -o $@ $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lstdc++ -lm
 
 # the module file comes with the library's objects (parallel builds wait for it)
-$(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce.f $(STATIC)
+$(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce.f $(FORTRAN_STATIC) $(STATIC)
 	@mkdir -p $(@D)
 	$(FC) $(FFLAGS) -I$(MODDIR) -J $(BUILD)/examples examples/fortran/pairforce.f examples/fortran/settle.f90 \
-	    -o $@ $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lstdc++ -lm
+	    -o $@ $(FORTRAN_STATIC) $(STATIC) $(GSL_LIBS) $(OPENMP_LIBS) -lstdc++ -lm
 
 # the LIGGGHTS host without CMake (make host): liggghts-egg and egg-svg,
 # linked with the static library, against Debian's LIGGGHTS
@@ -231,10 +246,20 @@ install: lib $(if $(HAVE_LIGGGHTS),host)
 	install -m 644 $(STATIC) $(DESTDIR)$(LIBDIR)/
 	install -m 755 $(SHARED) $(DESTDIR)$(LIBDIR)/
 	ln -sf libeggcontact.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	for pc in eggcontact $(if $(FORTRAN_LIBRARIES),eggcontact-fortran); do \
+	  sed -e 's|@PREFIX@|$(PC_PREFIX)|' -e 's|@LIBDIR@|$(PC_LIBDIR)|' -e 's|@INCLUDEDIR@|$(PC_INCLUDEDIR)|' \
+	      -e 's|@VERSION@|$(VERSION)|' -e 's|@OPENMP_LIBS@|$(if $(OPENMP_LIBS), $(OPENMP_LIBS))|' $$pc.pc.in \
+	      > $(DESTDIR)$(LIBDIR)/pkgconfig/$$pc.pc; done
+ifeq ($(HAVE_FC),yes)
+	install -m 644 $(FORTRAN_STATIC) $(DESTDIR)$(LIBDIR)/
+	install -m 755 $(FORTRAN_SHARED) $(DESTDIR)$(LIBDIR)/
+	ln -sf libeggcontact_fortran.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(FORTRAN_SONAME)
+	ln -sf $(FORTRAN_SONAME) $(DESTDIR)$(LIBDIR)/libeggcontact_fortran.so
+	# libeggcontact.so: a linker script, the C library and the Fortran one where needed
+	sed -e 's|@EGG_VERSION_MAJOR@|$(VERSION_MAJOR)|g' cmake/libeggcontact.so.in > $(DESTDIR)$(LIBDIR)/libeggcontact.so
+else
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libeggcontact.so
-	sed -e 's|@PREFIX@|$(PC_PREFIX)|' -e 's|@LIBDIR@|$(PC_LIBDIR)|' -e 's|@INCLUDEDIR@|$(PC_INCLUDEDIR)|' \
-	    -e 's|@VERSION@|$(VERSION)|' -e 's|@OPENMP_LIBS@|$(if $(OPENMP_LIBS), $(OPENMP_LIBS))|' eggcontact.pc.in \
-	    > $(DESTDIR)$(LIBDIR)/pkgconfig/eggcontact.pc
+endif
 	sed -e 's|@EGG_CONFIG_UP@|$(CONFIG_UP)|' -e 's|@EGG_CONFIG_LIBDIR@|$(CONFIG_LIBDIR)|' \
 	    -e 's|@EGG_CONFIG_INCLUDEDIR@|$(CONFIG_INCLUDEDIR)|' -e 's|@EGG_CONFIG_OPENMP@|$(CONFIG_OPENMP)|' \
 	    -e 's|@EGG_VERSION@|$(VERSION)|g' -e 's|@EGG_VERSION_MAJOR@|$(VERSION_MAJOR)|g' cmake/eggcontactConfig.cmake.in \

@@ -5,7 +5,8 @@
 !   type(egg_pose) :: q1, q2
 !   type(egg_contact) :: c
 !   st = egg_shape_init(s, 1.2d0, 0.6d0, 0.6d0)
-!   st = egg_contact_query(s, q1, s, q2, out=c)      ! opt absent: defaults
+!   st = egg_contact_query(s, q1, s, q2, c)          ! opt left out: defaults
+!   st = egg_contact_query(s, q1, s, q2, opt, c)     ! with options
 !
 ! The derived types are bind(C) mirrors of the C structs, field for field
 ! (reserved fields included); the functions have the C names and dummy
@@ -17,7 +18,7 @@ module eggcontact
   private
 
   ! version (the header's EGG_VERSION_*)
-  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 0, EGG_VERSION_MINOR = 3, EGG_VERSION_PATCH = 0
+  integer(c_int), parameter, public :: EGG_VERSION_MAJOR = 1, EGG_VERSION_MINOR = 0, EGG_VERSION_PATCH = 0
   ! status codes
   integer(c_int), parameter, public :: EGG_OK = 0, EGG_EINVAL = 1, EGG_ENOCONV = 2, EGG_EMISMATCH = 3, &
                                        EGG_ERANGE = 4, EGG_ENOMEM = 5
@@ -71,6 +72,22 @@ module eggcontact
   public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
             egg_contact_query, egg_penetration_query, egg_wall_query, egg_broad_phase, egg_batch_contacts, egg_strerror, &
             egg_version_string
+
+  ! The queries whose options may be NULL: each name is generic over a call
+  ! with opt and one without, so that both egg_contact_query(s1, q1, s2, q2, c)
+  ! and egg_contact_query(s1, q1, s2, q2, opt, c) work (and out=c by keyword).
+  interface egg_touching
+    module procedure touching_opt, touching_default
+  end interface egg_touching
+  interface egg_contact_query
+    module procedure contact_query_opt, contact_query_default
+  end interface egg_contact_query
+  interface egg_penetration_query
+    module procedure penetration_query_opt, penetration_query_default
+  end interface egg_penetration_query
+  interface egg_wall_query
+    module procedure wall_query_opt, wall_query_default
+  end interface egg_wall_query
 
   ! The C functions without optional arguments are bound directly.
   interface
@@ -195,42 +212,75 @@ contains
     if (present(opt)) p = c_loc(opt)
   end function options_pointer
 
-  function egg_touching(s1, q1, s2, q2, opt, touching)
+  function touching_opt(s1, q1, s2, q2, opt, touching) result(status)
     type(egg_shape), intent(in) :: s1, s2
     type(egg_pose), intent(in) :: q1, q2
-    type(egg_options), intent(in), optional, target :: opt
+    type(egg_options), intent(in), target :: opt
     integer(c_int), intent(out) :: touching
-    integer(c_int) :: egg_touching
-    egg_touching = c_touching(s1, q1, s2, q2, options_pointer(opt), touching)
-  end function egg_touching
+    integer(c_int) :: status
+    status = c_touching(s1, q1, s2, q2, c_loc(opt), touching)
+  end function touching_opt
 
-  function egg_contact_query(s1, q1, s2, q2, opt, out)
+  function touching_default(s1, q1, s2, q2, touching) result(status)
     type(egg_shape), intent(in) :: s1, s2
     type(egg_pose), intent(in) :: q1, q2
-    type(egg_options), intent(in), optional, target :: opt
-    type(egg_contact), intent(inout) :: out
-    integer(c_int) :: egg_contact_query
-    egg_contact_query = c_contact_query(s1, q1, s2, q2, options_pointer(opt), out)
-  end function egg_contact_query
+    integer(c_int), intent(out) :: touching
+    integer(c_int) :: status
+    status = c_touching(s1, q1, s2, q2, c_null_ptr, touching)
+  end function touching_default
 
-  function egg_penetration_query(s1, q1, s2, q2, opt, out)
+  function contact_query_opt(s1, q1, s2, q2, opt, out) result(status)
     type(egg_shape), intent(in) :: s1, s2
     type(egg_pose), intent(in) :: q1, q2
-    type(egg_options), intent(in), optional, target :: opt
+    type(egg_options), intent(in), target :: opt
     type(egg_contact), intent(inout) :: out
-    integer(c_int) :: egg_penetration_query
-    egg_penetration_query = c_penetration_query(s1, q1, s2, q2, options_pointer(opt), out)
-  end function egg_penetration_query
+    integer(c_int) :: status
+    status = c_contact_query(s1, q1, s2, q2, c_loc(opt), out)
+  end function contact_query_opt
 
-  function egg_wall_query(s, q, origin, normal, opt, out)
+  function contact_query_default(s1, q1, s2, q2, out) result(status)
+    type(egg_shape), intent(in) :: s1, s2
+    type(egg_pose), intent(in) :: q1, q2
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_contact_query(s1, q1, s2, q2, c_null_ptr, out)
+  end function contact_query_default
+
+  function penetration_query_opt(s1, q1, s2, q2, opt, out) result(status)
+    type(egg_shape), intent(in) :: s1, s2
+    type(egg_pose), intent(in) :: q1, q2
+    type(egg_options), intent(in), target :: opt
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_penetration_query(s1, q1, s2, q2, c_loc(opt), out)
+  end function penetration_query_opt
+
+  function penetration_query_default(s1, q1, s2, q2, out) result(status)
+    type(egg_shape), intent(in) :: s1, s2
+    type(egg_pose), intent(in) :: q1, q2
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_penetration_query(s1, q1, s2, q2, c_null_ptr, out)
+  end function penetration_query_default
+
+  function wall_query_opt(s, q, origin, normal, opt, out) result(status)
     type(egg_shape), intent(in) :: s
     type(egg_pose), intent(in) :: q
     real(c_double), intent(in) :: origin(2), normal(2)
-    type(egg_options), intent(in), optional, target :: opt
+    type(egg_options), intent(in), target :: opt
     type(egg_contact), intent(inout) :: out
-    integer(c_int) :: egg_wall_query
-    egg_wall_query = c_wall_query(s, q, origin, normal, options_pointer(opt), out)
-  end function egg_wall_query
+    integer(c_int) :: status
+    status = c_wall_query(s, q, origin, normal, c_loc(opt), out)
+  end function wall_query_opt
+
+  function wall_query_default(s, q, origin, normal, out) result(status)
+    type(egg_shape), intent(in) :: s
+    type(egg_pose), intent(in) :: q
+    real(c_double), intent(in) :: origin(2), normal(2)
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_wall_query(s, q, origin, normal, c_null_ptr, out)
+  end function wall_query_default
 
   ! which, contacts and stats may each be absent (not wanted); opt absent
   ! means the defaults.  which and contacts hold `capacity` entries.

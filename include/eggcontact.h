@@ -14,8 +14,8 @@
 #define EGGCONTACT_H
 
 /* The one source of the version: both build systems read these lines. */
-#define EGG_VERSION_MAJOR 0
-#define EGG_VERSION_MINOR 3
+#define EGG_VERSION_MAJOR 1
+#define EGG_VERSION_MINOR 0
 #define EGG_VERSION_PATCH 0
 
 #if defined(_WIN32) && defined(EGG_BUILD_SHARED)
@@ -47,7 +47,7 @@ extern "C" {
 /* Query levels of egg_batch_contacts. */
 #define EGG_LEVEL_TOUCHING 1 /* yes/no only, as egg_touching */
 #define EGG_LEVEL_CONTACT  2 /* the full contact, as egg_contact_query */
-#define EGG_LEVEL_DEPTH    3 /* the true depth, as egg_penetration_query (0.3.0) */
+#define EGG_LEVEL_DEPTH    3 /* the true depth, as egg_penetration_query (1.0.0) */
 
 /* Shape kinds (egg_shape.kind), chosen by egg_shape_init: each takes a
    cheaper contact path than the general egg. */

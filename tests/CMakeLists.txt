@@ -73,10 +73,10 @@ add_test(NAME clones_same_bits
 
 if(EGG_WITH_FORTRAN)
   add_executable(test_fortran_layout fortran/test_fortran_layout.f90 fortran/layout_c.c)
-  target_link_libraries(test_fortran_layout PRIVATE eggcontact)
+  target_link_libraries(test_fortran_layout PRIVATE eggcontact_fortran)
   add_test(NAME test_fortran_layout COMMAND test_fortran_layout)
   add_executable(test_fortran fortran/test_fortran.f90 fortran/layout_c.c)
-  target_link_libraries(test_fortran PRIVATE eggcontact)
+  target_link_libraries(test_fortran PRIVATE eggcontact_fortran)
   add_test(NAME test_fortran COMMAND test_fortran)
 endif()
 
@@ -84,7 +84,7 @@ endif()
 add_test(NAME consumers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/install.sh ${CMAKE_BINARY_DIR}
                                    ${PROJECT_SOURCE_DIR})
 add_test(NAME exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/symbols.sh
-                                          $<TARGET_FILE:eggcontact>)
+                                          $<TARGET_FILE:eggcontact> $<$<BOOL:${EGG_WITH_FORTRAN}>:$<TARGET_FILE:eggcontact_fortran>>)
 add_test(NAME abi_baseline COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/abi.sh $<TARGET_FILE:eggcontact>
                                       ${PROJECT_SOURCE_DIR})
 set_tests_properties(abi_baseline PROPERTIES SKIP_RETURN_CODE 77)

@@ -23,12 +23,25 @@ export PKG_CONFIG_PATH="$libdir/pkgconfig"
 cc "$src/tests/consumers/consumer.c" $(pkg-config --cflags --libs eggcontact) \
     -Wl,-rpath,"$(pkg-config --variable=libdir eggcontact)" -o "$tmp/consumer_pc"
 "$tmp/consumer_pc"
+# a C program needs neither the Fortran library nor its runtime
+if readelf -d "$tmp/consumer_pc" | grep -q -e 'NEEDED.*fortran'; then
+  echo "consumers: a C program needs a Fortran library:"; readelf -d "$tmp/consumer_pc" | grep NEEDED; exit 1
+fi
 
 # 3. Fortran: the installed module and library, nothing else
 if [ -f "$prefix/include/eggcontact.mod" ]; then
-  gfortran -I"$prefix/include" "$src/tests/consumers/consumer.f90" -L"$libdir" -Wl,-rpath,"$libdir" -leggcontact \
-      -o "$tmp/consumer_f"
+  gfortran -I"$prefix/include" "$src/tests/consumers/consumer.f90" -L"$libdir" -Wl,-rpath,"$libdir" \
+      -leggcontact_fortran -leggcontact -o "$tmp/consumer_f"
   "$tmp/consumer_f"
+  # the link line of before 1.0, -leggcontact alone (the linker script)
+  gfortran -I"$prefix/include" "$src/tests/consumers/consumer.f90" -L"$libdir" -Wl,-rpath,"$libdir" -leggcontact \
+      -o "$tmp/consumer_f_old"
+  "$tmp/consumer_f_old"
+  # pkg-config's, and CMake's target (built with the C consumers above)
+  gfortran "$src/tests/consumers/consumer.f90" $(pkg-config --cflags --libs eggcontact-fortran) \
+      -Wl,-rpath,"$libdir" -o "$tmp/consumer_f_pc"
+  "$tmp/consumer_f_pc"
+  "$tmp/cmake/consumer_f"
   # and the legacy-style example
   gfortran -I"$prefix/include" "$src/examples/fortran/pairforce.f" "$src/examples/fortran/settle.f90" \
       -L"$libdir" -Wl,-rpath,"$libdir" -leggcontact -o "$tmp/settle"

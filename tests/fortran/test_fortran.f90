@@ -159,6 +159,13 @@ contains
     call check(egg_touching(e, q1, e, q2, touching=t) == EGG_OK .and. t == 1, 'touching, opt absent')
     call egg_options_default(o)
     call check(egg_touching(e, q1, e, q2, o, t) == EGG_OK .and. t == 1, 'touching, opt present')
+    ! opt left out by position (the generic names): the same as by keyword
+    call check(egg_touching(e, q1, e, q2, t) == EGG_OK .and. t == 1, 'touching, opt left out by position')
+    st = egg_contact_query(e, q1, e, q2, c_opt)
+    call check(st == EGG_OK .and. c_opt%overlap == c%overlap .and. c_opt%normal(2) == c%normal(2), &
+               'contact query, opt left out by position')
+    st = egg_penetration_query(e, q1, e, q2, c_opt)
+    call check(st == EGG_OK .and. abs(c_opt%overlap - 0.01d0) < 1d-12, 'penetration, opt left out by position')
     ! apart
     q2%x = 10d0
     call check(egg_precheck(e, q1, e, q2) == 0, 'precheck: apart')
@@ -186,6 +193,8 @@ contains
     call egg_options_default(o)
     call check(egg_wall_query(circle, q, origin, up, o, c) == EGG_OK .and. abs(c%overlap - 0.25d0) < 1d-15, &
                'wall query, opt present')
+    call check(egg_wall_query(circle, q, origin, up, c) == EGG_OK .and. abs(c%overlap - 0.25d0) < 1d-15, &
+               'wall query, opt left out by position')
     up = [0d0, 0d0]
     call check(egg_wall_query(circle, q, origin, up, out=c) == EGG_EINVAL, 'zero wall normal refused')
   end subroutine test_wall
