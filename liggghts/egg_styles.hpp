@@ -140,6 +140,7 @@ public:
     double compute_vector(int n) override;
 
 private:
+    void kick(int i);
     double density_ = 0.0;  // > 0: masses set to density x area
     double dtv_ = 0.0, dtf_ = 0.0;
     PairEgg *pair_ = nullptr;

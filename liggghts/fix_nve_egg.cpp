@@ -63,22 +63,24 @@ void FixNVEEgg::init()
         }
 }
 
+// Half a step of velocity and spin from the force and torque of atom i.
+void FixNVEEgg::kick(int i)
+{
+    const double dtfm = dtf_ / atom->rmass[i];
+    atom->v[i][0] += dtfm * atom->f[i][0];
+    atom->v[i][1] += dtfm * atom->f[i][1];
+    atom->omega[i][2] += dtfm / inertia_per_mass_[atom->type[i] - 1] * atom->torque[i][2];
+}
+
 void FixNVEEgg::initial_integrate(int)
 {
-    double **x = atom->x, **v = atom->v, **f = atom->f;
-    double **omega = atom->omega, **torque = atom->torque;
-    const double *rmass = atom->rmass;
-    const int *type = atom->type, *mask = atom->mask;
+    double **x = atom->x, **v = atom->v, **omega = atom->omega;
     double *theta = pair_->theta();
-    const int nlocal = atom->nlocal;
-    for (int i = 0; i < nlocal; i++) {
-        if (!(mask[i] & groupbit)) continue;
-        const double dtfm = dtf_ / rmass[i];
-        v[i][0] += dtfm * f[i][0];
-        v[i][1] += dtfm * f[i][1];
+    for (int i = 0; i < atom->nlocal; i++) {
+        if (!(atom->mask[i] & groupbit)) continue;
+        kick(i);
         x[i][0] += dtv_ * v[i][0];
         x[i][1] += dtv_ * v[i][1];
-        omega[i][2] += dtfm / inertia_per_mass_[type[i] - 1] * torque[i][2];
         // kept in [-pi, pi]: an angle that grows loses its last digits
         double t = theta[i] + dtv_ * omega[i][2];
         if (t > M_PI) t -= 2.0 * M_PI;
@@ -89,18 +91,8 @@ void FixNVEEgg::initial_integrate(int)
 
 void FixNVEEgg::final_integrate()
 {
-    double **v = atom->v, **f = atom->f;
-    double **omega = atom->omega, **torque = atom->torque;
-    const double *rmass = atom->rmass;
-    const int *type = atom->type, *mask = atom->mask;
-    const int nlocal = atom->nlocal;
-    for (int i = 0; i < nlocal; i++) {
-        if (!(mask[i] & groupbit)) continue;
-        const double dtfm = dtf_ / rmass[i];
-        v[i][0] += dtfm * f[i][0];
-        v[i][1] += dtfm * f[i][1];
-        omega[i][2] += dtfm / inertia_per_mass_[type[i] - 1] * torque[i][2];
-    }
+    for (int i = 0; i < atom->nlocal; i++)
+        if (atom->mask[i] & groupbit) kick(i);
 }
 
 }  // namespace egg_host

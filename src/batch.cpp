@@ -68,7 +68,8 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
             ch.out[slot] = egg_contact{};
             PairFrame f;
             ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &f);
-            if (!ch.rejected[slot] && !boxes_apart(s1, s2, f.T12)) penetration_query(s1, q1, s2, q2, set, &ch.out[slot]);
+            if (!ch.rejected[slot] && !boxes_apart(s1, s2, f.T12))
+                penetration_in_frame(s1, s2, q2, f, set, &ch.out[slot]);
         }
         return;
     }

@@ -370,6 +370,11 @@ int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &
     *out = egg_contact{};
     PairFrame f;
     if (!pair_frame(s1, q1, s2, q2, &f)) return EGG_OK;  // apart
+    return penetration_in_frame(s1, s2, q2, f, set, out);
+}
+
+int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
+                         const Settings &set, egg_contact *out) {
     const bool circles = s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
                         : set.solver == EGG_SOLVER_GSL ? gsl_mtd(s1, s2, f.T12, set)

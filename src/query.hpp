@@ -167,6 +167,11 @@ inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T
 // then the frame.
 bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f);
 
+// penetration_query past the bounding circles, from the pair's frame; out
+// zeroed by the caller (the batch, which has the frame already).
+int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
+                         const Settings &set, egg_contact *out);
+
 // A touching pair's contact from its particular points (level kContact):
 // overlap, normal (made continuous below a tiny overlap), global points.
 int pair_finish(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,

@@ -176,57 +176,48 @@ double largest_difference(const State &a, const State &b, int c0, int c1, double
     return a.atoms.size() == b.atoms.size() ? diff : INFINITY;
 }
 
-void circles()
+// Snapshots of one run of the circles from the same start, pair_style egg
+// against pair_style gran: forces and torques after 20, 100 and 400 steps
+// (springs loaded, some at the Coulomb cap).  walls: in a box with four walls,
+// fix wall/egg against LIGGGHTS' primitive walls (fix wall/gran, the same
+// model), and some circles must be pressed into one.
+void circle_snapshots(bool walls)
 {
-    // 1. snapshots of one run from the same start: forces and torques after
-    // 20, 100 and 400 steps (springs loaded, some at the Coulomb cap)
-    {
-        Instance gran(MPI_COMM_WORLD), egg(MPI_COMM_WORLD);
-        gran.run(circle_scene() + gran_style(0.5));
-        egg.run(circle_scene() + egg_style(0.5));
-        int done = 0;
-        for (int steps : {20, 100, 400}) {
-            gran.run("run " + std::to_string(steps - done));
-            egg.run("run " + std::to_string(steps - done));
-            done = steps;
-            const State g = gather(gran), e = gather(egg);
-            double fscale = 0, tscale = 0;
-            const double df = largest_difference(e, g, 5, 7, &fscale);
-            const double dt = largest_difference(e, g, 7, 8, &tscale);
-            char what[256];
-            std::snprintf(what, sizeof what,
-                          "circles, after %d steps: forces differ by %.2e of the largest (%.3g N), torques by %.2e "
-                          "(of %.3g N m); allowed 1e-10",
-                          steps, df / fscale, fscale, dt / tscale, tscale);
-            check(df <= 1e-10 * fscale && dt <= 1e-10 * tscale && fscale > 0 && tscale > 0, what);
-        }
-    }
-    // 2. the same in a box with four walls: fix wall/egg against LIGGGHTS'
-    // primitive walls (fix wall/gran, the same model)
-    {
-        Instance gran(MPI_COMM_WORLD), egg(MPI_COMM_WORLD);
-        gran.run(circle_scene(true) + gran_style(0.5) + gran_walls);
-        egg.run(circle_scene(true) + egg_style(0.5) + egg_walls);
-        int done = 0;
-        for (int steps : {20, 100, 400}) {
-            gran.run("run " + std::to_string(steps - done));
-            egg.run("run " + std::to_string(steps - done));
-            done = steps;
-            const State g = gather(gran), e = gather(egg);
-            double fscale = 0, tscale = 0;
-            const double df = largest_difference(e, g, 5, 7, &fscale);
-            const double dt = largest_difference(e, g, 7, 8, &tscale);
-            int on_wall = 0;  // circles pressed into a wall now
-            for (const auto &kv : e.atoms)
-                for (int d = 0; d < 2; d++) on_wall += kv.second[d] < 1e-3 || kv.second[d] > 0.03 - 1e-3;
-            char what[256];
+    Instance gran(MPI_COMM_WORLD), egg(MPI_COMM_WORLD);
+    gran.run(circle_scene(walls) + gran_style(0.5) + (walls ? gran_walls : ""));
+    egg.run(circle_scene(walls) + egg_style(0.5) + (walls ? egg_walls : ""));
+    int done = 0;
+    for (int steps : {20, 100, 400}) {
+        gran.run("run " + std::to_string(steps - done));
+        egg.run("run " + std::to_string(steps - done));
+        done = steps;
+        const State g = gather(gran), e = gather(egg);
+        double fscale = 0, tscale = 0;
+        const double df = largest_difference(e, g, 5, 7, &fscale);
+        const double dt = largest_difference(e, g, 7, 8, &tscale);
+        int on_wall = 0;  // circles pressed into a wall now
+        for (const auto &kv : e.atoms)
+            for (int d = 0; d < 2; d++) on_wall += kv.second[d] < 1e-3 || kv.second[d] > 0.03 - 1e-3;
+        char what[256];
+        if (walls)
             std::snprintf(what, sizeof what,
                           "circles and walls, after %d steps (%d circles on a wall): forces differ by %.2e of the "
                           "largest (%.3g N), torques by %.2e (of %.3g N m); allowed 1e-10",
                           steps, on_wall, df / fscale, fscale, dt / tscale, tscale);
-            check(df <= 1e-10 * fscale && dt <= 1e-10 * tscale && fscale > 0 && tscale > 0 && on_wall > 0, what);
-        }
+        else
+            std::snprintf(what, sizeof what,
+                          "circles, after %d steps: forces differ by %.2e of the largest (%.3g N), torques by %.2e "
+                          "(of %.3g N m); allowed 1e-10",
+                          steps, df / fscale, fscale, dt / tscale, tscale);
+        check(df <= 1e-10 * fscale && dt <= 1e-10 * tscale && fscale > 0 && tscale > 0 && (!walls || on_wall > 0),
+              what);
     }
+}
+
+void circles()
+{
+    circle_snapshots(false);
+    circle_snapshots(true);
 }
 
 void circles_run()
