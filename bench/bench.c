@@ -3,6 +3,7 @@
  *   egg_bench [--quick] [--out DIR]   (DIR: where the CSV and SVG files go)
  *   egg_bench --count CALL SHAPE REGIME   (one pass of one call, for callgrind;
  *        CALL: precheck touching contact penetration wall, SHAPE: 0-3, REGIME: 0-3 as below;
+ *        or CALL shape_init / shape_metrics, SHAPE 0 (K = 0.6) or 1 (K = 0.99999);
  *        bench/count-instructions runs it under valgrind)
  *
  * Fixed-seed pairs of one shape each (circle, ellipse a/b = 2, eggs) in the
@@ -119,6 +120,18 @@ int measured_touching(const workload *w, int i, int *t);
 int measured_contact(const workload *w, int i, egg_contact *c);
 int measured_wall(const workload *w, int i, const double o[2], const double n[2], egg_contact *c);
 int measured_penetration(const workload *w, int i, egg_contact *c);
+int measured_shape_init(egg_shape *s, double a, double b, double K);
+int measured_shape_metrics(const egg_shape *s, egg_metrics *m);
+/* (not tail calls: callgrind would not count a jump as the function's own) */
+static volatile int shape_status;
+__attribute__((noinline)) int measured_shape_init(egg_shape *s, double a, double b, double K) {
+    shape_status = egg_shape_init(s, a, b, K);
+    return shape_status;
+}
+__attribute__((noinline)) int measured_shape_metrics(const egg_shape *s, egg_metrics *m) {
+    shape_status = egg_shape_metrics(s, m);
+    return shape_status;
+}
 __attribute__((noinline)) int measured_penetration(const workload *w, int i, egg_contact *c) {
     return egg_penetration_query(&w->s, &w->q1[i], &w->s, &w->q2[i], NULL, c);
 }
@@ -387,9 +400,66 @@ static void gp_versus_depth(int per_cell, const char *out_dir) {
     free(angle);
 }
 
+/* Shape set-up of a polydisperse draw: 100 shapes, a in [1, 1.01], b = 0.6,
+   at K = 0.6 (kind 0) or K = 0.99999 (kind 1). */
+static int count_shapes(const char *call, int kind) {
+    static volatile double b = 0.6; /* (read at run time: no clone of the callee for constants) */
+    const double K = kind ? 0.99999 : 0.6;
+    double acc = 0;
+    int i;
+    for (i = 0; i < 100; ++i) {
+        egg_shape s;
+        egg_metrics m;
+        const double a = 1.0 + 0.01 * i / 100.0;
+        if (strcmp(call, "shape_init") == 0) {
+            measured_shape_init(&s, a, b, K);
+            acc += s.rbound;
+        } else {
+            egg_shape_init(&s, a, b, K);
+            measured_shape_metrics(&s, &m);
+            acc += m.perimeter;
+        }
+    }
+    sink = acc;
+    printf("%d\n", 100);
+    return 0;
+}
+
+/* Shape set-up, as a polydisperse scene pays it once per particle: ns per
+   egg_shape_init and per egg_shape_metrics over 100 shapes (a in [1, 1.01],
+   b = 0.6), at K = 0.6 and K = 0.99999, median of REPS runs. */
+static void shape_rows(void) {
+    static const double Ks[] = {0.6, 0.99999};
+    size_t k;
+    printf("\nshape set-up (100 shapes a = 1..1.01, b = 0.6; ns per call; instructions: bench/count-instructions):\n");
+    printf("%-10s %14s %14s %26s\n", "K", "shape_init", "shape_metrics", "1e6 shapes, init+metrics");
+    for (k = 0; k < sizeof Ks / sizeof Ks[0]; ++k) {
+        double ti[REPS], tm[REPS], acc = 0, init_ns, metrics_ns;
+        int rep, i;
+        for (rep = 0; rep < REPS; ++rep) {
+            egg_shape s[100];
+            egg_metrics m;
+            double t0 = now_ns();
+            for (i = 0; i < 100; ++i) egg_shape_init(&s[i], 1.0 + 0.01 * i / 100.0, 0.6, Ks[k]);
+            ti[rep] = (now_ns() - t0) / 100;
+            t0 = now_ns();
+            for (i = 0; i < 100; ++i) {
+                egg_shape_metrics(&s[i], &m);
+                acc += m.J;
+            }
+            tm[rep] = (now_ns() - t0) / 100;
+        }
+        sink = acc;
+        init_ns = median(ti, REPS);
+        metrics_ns = median(tm, REPS);
+        printf("%-10g %14.0f %14.0f %24.2f s\n", Ks[k], init_ns, metrics_ns, (init_ns + metrics_ns) * 1e6 * 1e-9);
+    }
+}
+
 /* One pass of one call over the pairs: what callgrind counts. */
 static int count_mode(const char *call, int shape, int regime) {
     if (strncmp(call, "scene", 5) == 0) return count_scene(call);
+    if (strncmp(call, "shape_", 6) == 0) return count_shapes(call, shape);
     static workload w;
     const double origin[2] = {0.0, -0.5}, normal[2] = {0.0, 1.0};
     double acc = 0;
@@ -452,6 +522,7 @@ int main(int argc, char **argv) {
         tw = time_call(&w, CALL_WALL, &newton, &it);
         printf("  %.1f ns per query, %.2f iterations\n", tw, it);
     }
+    shape_rows();
     scene_rows(quick);
     depth_accuracy(quick ? 2 : 16);
     gp_versus_depth(quick ? 4 : 40, out_dir);

@@ -88,6 +88,13 @@ inline CurvePoint curve_point(const egg_shape &sh, double c, double s) {
     return sh.kind == EGG_KIND_EGG ? curve_point<true>(sh, c, s) : curve_point<false>(sh, c, s);
 }
 
+// Radius of curvature of the boundary at a point, and at (c, s).
+inline double curvature_radius(const CurvePoint &p) {
+    const double v2 = p.dx * p.dx + p.dy * p.dy;
+    return v2 * std::sqrt(v2) / std::fabs(p.dx * p.ddy - p.dy * p.ddx);
+}
+inline double curvature_radius(const egg_shape &S, double c, double s) { return curvature_radius(curve_point(S, c, s)); }
+
 // Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (docs/definitions.md): equal
 // to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
 inline double potential(const egg_shape &sh, double x, double y) {
@@ -103,12 +110,14 @@ inline bool shape_valid(const egg_shape *sh) {
     return sh != nullptr && sh->check == shape_fingerprint(*sh);
 }
 
-// Mass-property integrals over t by the periodic trapezoidal rule (see
-// geometry.cpp): area, first moment and second moments in the shape frame.
+// Area, mass centre abscissa and polar moment about it, in closed form
+// (metrics.cpp).
 struct MassIntegrals {
     double area, xc, J;
 };
 MassIntegrals mass_integrals(double a, double b, double K);
+// Its xc alone (what egg_shape_init needs).
+double mass_centre(double a, double K);
 
 // Largest distance from the mass centre to the boundary.
 double bounding_radius(const egg_shape &sh);

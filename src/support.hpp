@@ -68,11 +68,5 @@ inline Support support_along(const egg_shape &S, double ux, double uy, double c,
     return Support{m.c, m.s, m.X, m.Y, m.evaluations, m.converged};
 }
 
-// Radius of curvature of the boundary at a point, and at (c, s).
-inline double curvature_radius(const CurvePoint &p) {
-    const double v2 = p.dx * p.dx + p.dy * p.dy;
-    return v2 * std::sqrt(v2) / std::fabs(p.dx * p.ddy - p.dy * p.ddx);
-}
-inline double curvature_radius(const egg_shape &S, double c, double s) { return curvature_radius(curve_point(S, c, s)); }
 
 }  // namespace egg

@@ -15,7 +15,7 @@ else()
   set(EGG_CMOCKA PkgConfig::CMOCKA)
 endif()
 
-add_library(egg_reference STATIC reference.c)
+add_library(egg_reference STATIC reference.c metrics_reference.c)
 target_link_libraries(egg_reference PUBLIC m)
 
 find_package(Threads REQUIRED)

@@ -25,6 +25,15 @@ long double ref_xc(long double a, long double b, long double K);
 void ref_mass(long double a, long double b, long double K, long double *area, long double *J,
               long double *perimeter);
 
+/* Every metric by composite Gauss-Legendre on geometrically graded panels
+   (metrics_reference.c): valid at every K < 1 and any a/b; the roundness
+   pair (rho_min, inscribed) only with with_roundness (the slow part). */
+typedef struct ref_metrics {
+    long double area, xc, J, perimeter, rbound, bmax;
+    long double rho_min, inscribed; /* smallest curvature radius, largest inscribed radius */
+} ref_metrics;
+void ref_shape_metrics(double a, double b, double K, int with_roundness, ref_metrics *out);
+
 void ref_make(ref_egg *e, double a, double b, double K, double x, double y, double theta);
 void ref_gp(const ref_egg *e1, const ref_egg *e2, ref_contact *out);
 /* Egg against the half-plane {n . (p - o) < 0}: least n . (p - o) over the boundary. */

@@ -264,6 +264,56 @@ static void test_roundness(void **state) {
     print_message("roundness: worst relative difference %.3g from the reference\n", worst);
 }
 
+/* Every metric over a dense grid, K from 0 to 1 - 1e-12 and a/b from 1/20
+   to 20 at sizes 1e-6 to 1e3, against the graded long-double quadrature of
+   metrics_reference.c; prints the worst relative difference per metric. */
+static void test_metrics_sweep(void **state) {
+    const double Ks[] = {0, 1e-12, 1e-9, 1e-6, 1e-3, 0.02, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9,
+                         0.95, 0.99, 0.999, 1 - 1e-4, 1 - 1e-5, 1 - 1e-6, 1 - 1e-7, 1 - 1e-8, 1 - 1e-9, 1 - 1e-10,
+                         1 - 1e-11, 1 - 1e-12};
+    const double abs_[] = {1.0 / 20, 1.0 / 10, 1.0 / 5, 1.0 / 2, 1.0 / 1.2, 1.0, 1.2, 2.0, 5.0, 10.0, 20.0};
+    const double sizes[] = {1.0, 1e-6, 1e3};
+    const char *names[] = {"area", "xc", "J", "perimeter", "bmax", "rbound", "roundness"};
+    double worst[7] = {0}, limit[7] = {5e-15, 5e-15, 5e-15, 5e-15, 1e-14, 1e-14, 1e-11};
+    size_t i, j, k;
+    int shapes = 0;
+    (void)state;
+    for (i = 0; i < sizeof Ks / sizeof Ks[0]; ++i) {
+        for (j = 0; j < sizeof abs_ / sizeof abs_[0]; ++j) {
+            const double K = Ks[i], size = sizes[(i + j) % 3], a = sqrt(abs_[j]) * size, b = size / sqrt(abs_[j]);
+            egg_shape s;
+            egg_metrics m;
+            ref_metrics r;
+            double err[7];
+            assert_int_equal(egg_shape_init(&s, a, b, K), EGG_OK);
+            assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+            ref_shape_metrics(a, b, K, 1, &r);
+            err[0] = rel(m.area, r.area);
+            err[1] = K > 0 ? rel(m.xc, r.xc) : fabs(m.xc);
+            err[2] = rel(m.J, r.J);
+            err[3] = rel(m.perimeter, r.perimeter);
+            err[4] = rel(m.bmax, r.bmax);
+            err[5] = rel(m.rbound, r.rbound);
+            err[6] = rel(m.roundness, r.rho_min / r.inscribed);
+            for (k = 0; k < 7; ++k) {
+                if (err[k] >= limit[k])
+                    print_message("K %.17g a/b %g: %s %.17g, reference %.17Lg (%.3g)\n", K, abs_[j], names[k],
+                                  k == 0 ? m.area : k == 1 ? m.xc : k == 2 ? m.J : k == 3 ? m.perimeter
+                                  : k == 4 ? m.bmax : k == 5 ? m.rbound : m.roundness,
+                                  k == 0 ? r.area : k == 1 ? r.xc : k == 2 ? r.J : k == 3 ? r.perimeter
+                                  : k == 4 ? r.bmax : k == 5 ? r.rbound : r.rho_min / r.inscribed, err[k]);
+                assert_true(err[k] < limit[k]);
+                worst[k] = fmax(worst[k], err[k]);
+            }
+            assert_true(m.rbound >= (double)r.rbound * (1 - 1e-15)); /* the pre-check rests on it */
+            assert_true(s.rbound == m.rbound && s.xc == m.xc);
+            ++shapes;
+        }
+    }
+    print_message("metrics sweep over %d shapes, worst relative difference from the graded reference:\n", shapes);
+    for (k = 0; k < 7; ++k) print_message("  %-10s %.3g\n", names[k], worst[k]);
+}
+
 /* The paper's observations on its Tables 1 and 2 (a/b = 1.5): sphericity and
    roundness both fall as K grows. */
 static void test_paper_trends(void **state) {
@@ -286,7 +336,7 @@ int main(void) {
         cmocka_unit_test(test_bad_input),       cmocka_unit_test(test_kinds),
         cmocka_unit_test(test_ellipse_closed_forms), cmocka_unit_test(test_mass_properties),
         cmocka_unit_test(test_extents),         cmocka_unit_test(test_roundness),
-        cmocka_unit_test(test_paper_trends),
+        cmocka_unit_test(test_metrics_sweep),   cmocka_unit_test(test_paper_trends),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
