@@ -171,6 +171,7 @@ EGG_INLINE void lanes_run(LaneSearch &L, int n, double tol, int max_iter, Goal g
         const Vm last = L.state[v] == kLastStep;
         L.X[v] = select(last, X, L.X[v]);
         L.Y[v] = select(last, Y, L.Y[v]);
+        L.g[v] = select(last, max2(L.g[v], potential_floor(X)), L.g[v]);  // (as newton_minimize)
     }
 }
 

@@ -74,8 +74,17 @@ inline auto near_minimum(const PotentialAlongT<T> &e) { return all_of(e.g2 > 0.0
 template <class T>
 inline T value_after(const PotentialAlongT<T> &e, T d) { return e.g + d * (e.g1 + 0.5 * d * e.g2); }
 
+// The clamped potential at a point of B's scaled frame is at least xi^2 - 1
+// (the y term is never negative).  The Taylor value is held to that: where
+// rounding swamps the derivatives (an egg thinner than the rounding of the
+// pair's coordinates, b_B = 1e-44 at distance 1) the quadratic model can
+// predict any value, and a negative one would be a false contact.
+template <class T>
+inline T potential_floor(T xi) { return xi * xi - 1.0; }
+
 // obj(c, s) returns a PotentialAlong (value, two derivatives, point),
-// obj.point(c, s, &X, &Y) the point alone, and obj.suspicious(point) tells where the search should stop and be looked at
+// obj.point(c, s, &X, &Y) the point alone, obj.floor(X) a lower bound of the
+// objective at a point of abscissa X, and obj.suspicious(point) tells where the search should stop and be looked at
 // again by the caller (a ghost-line valley, see query.cpp).  e is the
 // objective already evaluated at the start (c, s).  max_iter bounds the
 // evaluations of this loop (the start's are not counted).
@@ -96,6 +105,7 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
             rotate(&c, &s, d);
             m = Minimum{c, s, value_after(e, d), 0.0, 0.0, m.evaluations, true};
             obj.point(c, s, &m.X, &m.Y);
+            m.g = max2(m.g, obj.floor(m.X));
             return m;
         }
         if (goal == Goal::kSign && miss_certain(e, d)) {

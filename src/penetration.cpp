@@ -68,6 +68,7 @@ struct Separation {
         *X = P1x;
         *Y = P1y;
     }
+    double floor(double) const { return -HUGE_VAL; }  // (no bound known)
     template <class P>
     bool suspicious(const P &) const { return false; }
 };

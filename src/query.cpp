@@ -122,6 +122,7 @@ struct AlongBoundary {
     CurveMap M;
     EGG_INLINE PotentialAlong operator()(double c, double s) const { return potential_along<EggA, EggB>(M, c, s); }
     void point(double c, double s, double *X, double *Y) const { point_along<EggA>(M, c, s, X, Y); }
+    double floor(double X) const { return potential_floor(X); }
     template <class P>
     bool suspicious(const P &m) const { return EggB && on_ghost_line(M.KB, m.X); }
     double ghost_line_K() const { return EggB ? M.KB : 0.0; }
@@ -136,6 +137,7 @@ struct GhostLineKept {
     const Obj &obj;
     EGG_INLINE PotentialAlong operator()(double c, double s) const { return obj(c, s); }
     void point(double c, double s, double *X, double *Y) const { obj.point(c, s, X, Y); }
+    double floor(double X) const { return obj.floor(X); }
     template <class P>
     bool suspicious(const P &) const { return false; }
 };

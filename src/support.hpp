@@ -25,6 +25,7 @@ struct WallHeight {
         *X = p.x;
         *Y = p.y;
     }
+    double floor(double) const { return -HUGE_VAL; }  // (linear in p: no bound)
     template <class P>
     bool suspicious(const P &) const { return false; }
     double ghost_line_K() const { return 0.0; }  // (no ghost line: ghost_bottom never acts)

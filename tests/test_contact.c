@@ -359,6 +359,83 @@ static void test_circle_normals(void **state) {
     assert_true(worst_wall <= 1e-15);
 }
 
+/* A needle far thinner than the rounding of the pair's coordinates (b from
+   1e-44 to 1e-20 at distance 1; the fuzzer's case, a/b = 5.6e43): the
+   derivatives of its potential are rounding noise there, so the last Newton
+   step's Taylor value could be anything.  The verdict must still be the
+   geometric one: the needle lies on egg 1's axis line with its blunt tip
+   0.05 past egg 1's extent along that line (apart), or 0.01 inside it
+   (touching); every solver (apart) or Newton (inside), both orders, and the
+   batch. */
+static void test_needle_thinner_than_rounding(void **state) {
+    const double bs[] = {3.5871123857064926e-44, 1e-30, 1e-20};
+    const double Ks[] = {0.0, 0.3};
+    const double thetas[] = {-3.1050362077357402e+231, 0.98, 2.5, -0.3};
+    size_t i, j, k;
+    int solver, cases = 0;
+    (void)state;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 2; ++j)
+            for (k = 0; k < 4; ++k) {
+                egg_shape s1, s2, shapes[2];
+                egg_pose q1 = {0.0, 0.0, 0.0}, q2, poses[2];
+                const double c = cos(thetas[k]), sn = sin(thetas[k]), a1 = 1.0, b1 = 0.0107421875;
+                /* egg 1's extent along the global x axis (its K is tiny: an ellipse to 1e-236) */
+                const double reach = 1.0 / sqrt(c * c / (a1 * a1) + sn * sn / (b1 * b1));
+                int place;
+                q1.theta = thetas[k];
+                assert_int_equal(egg_shape_init(&s1, a1, b1, 9.3369923875690862e-237), EGG_OK);
+                assert_int_equal(egg_shape_init(&s2, 2.0, bs[i], Ks[j]), EGG_OK);
+                for (place = 0; place < 3; ++place) {
+                    /* the needle's blunt tip 0.05 outside or 0.01 inside; or the
+                       fuzzer's mass centre at x = 2.000000000000028 (apart) */
+                    const int inside = place == 1;
+                    int o;
+                    q2.x = place == 2 ? 2.000000000000028 : reach + (inside ? -0.01 : 0.05) + 2.0 + s2.xc;
+                    if (place == 2 && q2.x - 2.0 - s2.xc <= reach) continue; /* (touching there: not the case) */
+                    q2.y = 2.2250738585072325e-308;
+                    q2.theta = 1.0423456020200532e-309;
+                    for (solver = 0; solver < 3; ++solver)
+                        for (o = 0; o < 2; ++o) {
+                            egg_options opt;
+                            egg_contact ct;
+                            int t = -1, st;
+                            egg_options_default(&opt);
+                            opt.solver = solver;
+                            st = o ? egg_contact_query(&s2, &q2, &s1, &q1, &opt, &ct)
+                                   : egg_contact_query(&s1, &q1, &s2, &q2, &opt, &ct);
+                            assert_true(st == EGG_OK || st == EGG_EMISMATCH);
+                            st = o ? egg_touching(&s2, &q2, &s1, &q1, &opt, &t)
+                                   : egg_touching(&s1, &q1, &s2, &q2, &opt, &t);
+                            assert_true(st == EGG_OK || st == EGG_EMISMATCH);
+                            /* (GSL's sampled search cannot see the needle's tip
+                               inside: docs/validity.md) */
+                            if (inside && solver != EGG_SOLVER_NEWTON) continue;
+                            if (ct.touching != inside || t != inside)
+                                print_message("b %g K %g theta %g inside %d solver %d order %d: touching %d %d\n",
+                                              bs[i], Ks[j], thetas[k], inside, solver, o, ct.touching, t);
+                            assert_int_equal(ct.touching, inside);
+                            assert_int_equal(t, inside);
+                        }
+                    {
+                        const int shape_of[2] = {0, 1};
+                        egg_pair pr = {0, 1};
+                        egg_contact bc[1];
+                        int which[1], nc = -1;
+                        shapes[0] = s1;
+                        shapes[1] = s2;
+                        poses[0] = q1;
+                        poses[1] = q2;
+                        assert_int_equal(egg_batch_contacts(2, shapes, 2, shape_of, poses, &pr, 1, EGG_LEVEL_CONTACT,
+                                                            NULL, 1, which, bc, 1, &nc, NULL), EGG_OK);
+                        assert_int_equal(nc, inside);
+                    }
+                    ++cases;
+                }
+            }
+    print_message("needles: %d placements, every verdict geometric\n", cases);
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, zero, junk, edited;
     egg_pose q = {0.0, 0.0, 0.0}, q2 = {0.5, 0.0, 0.0}, qnan = {NAN, 0.0, 0.0}, qinf = {0.0, INFINITY, 0.0};
@@ -445,6 +522,7 @@ int main(void) {
         cmocka_unit_test(test_touching_and_precheck),
         cmocka_unit_test(test_normal_as_overlap_vanishes),
         cmocka_unit_test(test_circle_normals),
+        cmocka_unit_test(test_needle_thinner_than_rounding),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
