@@ -380,6 +380,14 @@ int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pos
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
                         : set.solver == EGG_SOLVER_GSL ? gsl_mtd(s1, s2, f.T12, set)
                                                        : newton_mtd(s1, s2, f.T12, set);
+    // An unconverged search's estimate may claim an overlap where the boxes
+    // (query.hpp: exact) prove the pair apart (a needle with a/b = 1e48 and
+    // a tolerance of 1e-317 defeats every search): then the verdict is theirs,
+    // certain, as the batch's (which tests the boxes first).
+    if (!r.converged && boxes_apart(s1, s2, f.T12)) {
+        out->iterations = r.evaluations;
+        return EGG_OK;
+    }
     int status = r.converged ? EGG_OK : EGG_ENOCONV;
     int evaluations = r.evaluations;
     if (set.solver == EGG_SOLVER_CHECKED && !circles) {

@@ -266,6 +266,36 @@ static void test_solvers_agree(void **state) {
     }
 }
 
+/* The fuzzer's pair: an ellipse with a/b = 1.5e48 and a unit egg 4.5e43
+   above it, with a tolerance (2e-317) no search can meet.  The search ends
+   unconverged in a wrong valley; the verdict must still be "apart" (the
+   boxes prove it), as the batch's, for every max_iter. */
+static void test_unconverged_but_apart(void **state) {
+    egg_shape s[2];
+    const egg_pose q[2] = {{1.0000000000000036, 4.4601490397061246e+43, 4.764496072112437e-62},
+                           {0.29957275390625071, 3.1126135687998532e-322, 5.2648900028896585e-317}};
+    const int shape_of[2] = {0, 1};
+    const egg_pair pr = {0, 1};
+    int max_iter;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s[0], 1.0000000000069349, 1.0, 9.8813129168249309e-324), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 2.3384026197294448e+48, 1.6000000000000001, 0.0), EGG_OK);
+    for (max_iter = 5; max_iter <= 200; max_iter += 45) {
+        egg_options o;
+        egg_contact d, bc[1];
+        int which[1], nc = -1, st;
+        egg_options_default(&o);
+        o.tol = 2.0714524920838224e-317;
+        o.max_iter = max_iter;
+        st = egg_penetration_query(&s[0], &q[0], &s[1], &q[1], &o, &d);
+        assert_true(st == EGG_OK || st == EGG_ENOCONV);
+        assert_int_equal(d.touching, 0);
+        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, EGG_LEVEL_DEPTH, &o, 1, which, bc, 1,
+                                            &nc, NULL), EGG_OK);
+        assert_int_equal(nc, 0);
+    }
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, unmade;
     egg_pose q = {0, 0, 0}, qnan = {NAN, 0, 0};
@@ -303,6 +333,7 @@ int main(void) {
         cmocka_unit_test(test_translation_and_symmetry),
         cmocka_unit_test(test_dense_polygons),
         cmocka_unit_test(test_solvers_agree),
+        cmocka_unit_test(test_unconverged_but_apart),
         cmocka_unit_test(test_shape_grid),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
