@@ -10,6 +10,9 @@
 
 namespace egg {
 
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwoPi = 6.28318530717958647692;
+
 // std::fmax / std::hypot are library calls (NaN and overflow care that the
 // validated inputs do not need); these inline to one or two instructions.
 inline double max2(double a, double b) { return a > b ? a : b; }

@@ -8,8 +8,6 @@
 namespace egg {
 namespace {
 
-constexpr double kTwoPi = 6.28318530717958647692;
-
 struct SlopeCall {
     const Objective1D *f;
 };

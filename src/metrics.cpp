@@ -15,7 +15,6 @@
 namespace egg {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kLn2 = 0.69314718055994530942;
 

@@ -154,7 +154,7 @@ struct Rim {
     double rho_max;  // the largest radius of curvature, about (the samples' times 1.25)
     Rim(const egg_shape &S, const Frame &T) {
         rho_max = 0.0;
-        const double h = 6.28318530717958647692 / kRim, ch = std::cos(h), sh = std::sin(h);
+        const double h = kTwoPi / kRim, ch = std::cos(h), sh = std::sin(h);
         double uc = 1.0, us = 0.0;
         for (int k = 0; k < kRim; ++k) {
             unit(S.a * uc, S.b * us, &c[k], &s[k]);
@@ -353,13 +353,15 @@ EGG_COLD MtdResult gsl_mtd(const egg_shape &s1, const egg_shape &s2, const Frame
 
 // Two circles: on the line of centres, closed form.
 MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
+    const CirclePoints c = circle_points(s1, s2, T);
     MtdResult r{};
-    unit(-T.ox, -T.oy, &r.nc, &r.ns);  // from 1 to 2
+    r.nc = c.ux;
+    r.ns = c.uy;
     r.depth = s1.a + s2.a - norm2(T.ox, T.oy);
-    r.P1x = T.ox + s1.a * r.nc;
-    r.P1y = T.oy + s1.a * r.ns;
-    r.P2x = -s2.a * r.nc;
-    r.P2y = -s2.a * r.ns;
+    r.P1x = c.p1x;
+    r.P1y = c.p1y;
+    r.P2x = c.p2x;
+    r.P2y = c.p2y;
     r.converged = true;
     return r;
 }
@@ -393,9 +395,8 @@ int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pos
     if (set.solver == EGG_SOLVER_CHECKED && !circles) {
         const MtdResult g = gsl_mtd(s1, s2, f.T12, set);
         evaluations += g.evaluations;
-        const double scale = min2(s1.b, s2.b);
-        if ((r.depth > 0.0) != (g.depth > 0.0) ||
-            std::fabs(max2(r.depth, 0.0) - max2(g.depth, 0.0)) > set.check_tol * scale)
+        if (solvers_disagree(r.depth > 0.0, max2(r.depth, 0.0), g.depth > 0.0, max2(g.depth, 0.0), min2(s1.b, s2.b),
+                             set))
             status = EGG_EMISMATCH;
     }
     out->status = status;
@@ -403,11 +404,7 @@ int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pos
     if (!(r.depth > 0.0)) return status;  // a separating direction: apart
     out->touching = 1;
     out->overlap = r.depth;
-    out->normal[0] = f.c2 * r.nc - f.sn2 * r.ns;
-    out->normal[1] = f.sn2 * r.nc + f.c2 * r.ns;
-    to_global(s2, q2, f.c2, f.sn2, r.P1x, r.P1y, out->p1);
-    to_global(s2, q2, f.c2, f.sn2, r.P2x, r.P2y, out->p2);
-    to_global(s2, q2, f.c2, f.sn2, 0.5 * (r.P1x + r.P2x), 0.5 * (r.P1y + r.P2y), out->point);
+    write_points(s2, q2, f, r.nc, r.ns, r.P1x, r.P1y, r.P2x, r.P2y, out);
     return status;
 }
 

@@ -216,9 +216,9 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     // the whole boundary, and (K near 1) the flat blunt face again, which
     // spans only ~2 sqrt(2 (1 - K)) of t: a uniform grid in t could miss it
     auto add_samples = [&](int n) {
-        sample_arc(n, 0.0, 6.28318530717958647692 / n);
+        sample_arc(n, 0.0, kTwoPi / n);
         const double w = obj.blunt_face_width();
-        if (w > 0.0) sample_arc(17, 3.14159265358979323846 - w, w / 8.0);
+        if (w > 0.0) sample_arc(17, kPi - w, w / 8.0);
     };
     // (dense: the lowest sampled valleys other than the best sample's, each
     // searched after the main search, for pairs with valleys of near depth)
@@ -229,7 +229,7 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
         double sc = 1.0, ss = 0.0, t = 0.0;
         Start before{}, last{};  // the two samples before this one
         before.e.g = last.e.g = HUGE_VAL;
-        for (int i = 0; i < 4096 && t < 6.28318530717958647692; ++i) {
+        for (int i = 0; i < 4096 && t < kTwoPi; ++i) {
             const Start now{obj(sc, ss), sc, ss};
             consider(now);
             const double speed = norm2(now.e.X1, now.e.Y1);
@@ -332,16 +332,14 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
 
 // Two circles: the particular points lie on the line of centres.
 GpResult circles_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    const CirclePoints c = circle_points(s1, s2, T12);
     GpResult r{};
     r.converged = true;
-    const double d = norm2(T12.ox, T12.oy);  // egg 1's centre in egg 2's frame
-    double ux, uy;
-    unit(-T12.ox, -T12.oy, &ux, &uy);  // from 1 to 2
-    r.touching = d < s1.a + s2.a;
-    r.p1x = T12.ox + s1.a * ux;
-    r.p1y = T12.oy + s1.a * uy;
-    r.p2x = -s2.a * ux;
-    r.p2y = -s2.a * uy;
+    r.touching = norm2(T12.ox, T12.oy) < s1.a + s2.a;
+    r.p1x = c.p1x;
+    r.p1y = c.p1y;
+    r.p2x = c.p2x;
+    r.p2y = c.p2y;
     return r;
 }
 
@@ -463,15 +461,9 @@ EGG_INLINE int finish_contact(const egg_shape &s1, const egg_shape &s2, const eg
     }
     double ux, uy;
     unit(nx, ny, &ux, &uy);
-    const double c2 = f.c2, sn2 = f.sn2;
     out->iterations = evaluations;
     out->overlap = h;
-    out->normal[0] = c2 * ux - sn2 * uy;
-    out->normal[1] = sn2 * ux + c2 * uy;
-    to_global(s2, q2, c2, sn2, r.p1x, r.p1y, out->p1);
-    to_global(s2, q2, c2, sn2, r.p2x, r.p2y, out->p2);
-    // midpoint in the local frame, then moved: no cancellation far from the origin
-    to_global(s2, q2, c2, sn2, 0.5 * (r.p1x + r.p2x), 0.5 * (r.p1y + r.p2y), out->point);
+    write_points(s2, q2, f, ux, uy, r.p1x, r.p1y, r.p2x, r.p2y, out);
     return status;
 }
 
@@ -521,8 +513,7 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
         evaluations += g.evaluations;
         const double ov_n = norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching;
         const double ov_g = norm2(g.p1x - g.p2x, g.p1y - g.p2y) * g.touching;
-        const double scale = min2(s1.b, s2.b);
-        if (r.touching != g.touching || std::fabs(ov_n - ov_g) > set.check_tol * scale) status = EGG_EMISMATCH;
+        if (solvers_disagree(r.touching, ov_n, g.touching, ov_g, min2(s1.b, s2.b), set)) status = EGG_EMISMATCH;
     }
     out->touching = r.touching;
     out->status = status;
@@ -602,7 +593,7 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
         const Minimum g = gsl_minimize(f, 128, gsl_tolerance(set), set.tol, set.max_iter);
         evaluations += g.evaluations;
         const double ov_n = m.g < 0.0 ? -m.g : 0.0, ov_g = g.g < 0.0 ? -g.g : 0.0;
-        if ((m.g < 0.0) != (g.g < 0.0) || std::fabs(ov_n - ov_g) > set.check_tol * s.b) status = EGG_EMISMATCH;
+        if (solvers_disagree(m.g < 0.0, ov_n, g.g < 0.0, ov_g, s.b, set)) status = EGG_EMISMATCH;
     }
     out->iterations = evaluations;
     out->status = status;

@@ -50,6 +50,13 @@ enum class Level {
 // accuracy; tighter brackets stall on rounding near a kink).
 inline double gsl_tolerance(const Settings &set) { return max2(set.tol * set.tol, 1e-12); }
 
+// EGG_SOLVER_CHECKED: the Newton and GSL answers differ in the verdict, or
+// in their overlaps (0 when apart) by more than check_tol times `scale`.
+inline bool solvers_disagree(bool touching_n, double overlap_n, bool touching_g, double overlap_g, double scale,
+                             const Settings &set) {
+    return touching_n != touching_g || std::fabs(overlap_n - overlap_g) > set.check_tol * scale;
+}
+
 // Status EGG_OK, EGG_ENOCONV or EGG_EMISMATCH; out fully written for
 // kContact, only touching, status and iterations for kTouching.
 int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
@@ -136,6 +143,34 @@ struct PairFrame {
     double c1, sn1, c2, sn2;  // cos and sin of the two pose angles
     Frame T12;                // egg 1's local frame into egg 2's
 };
+
+// A touching pair's normal (ux, uy) and points P1, P2, all in egg 2's frame,
+// written to out in global coordinates; the contact point is the midpoint
+// taken in the local frame, then moved (no cancellation far from the origin).
+inline void write_points(const egg_shape &s2, const egg_pose &q2, const PairFrame &f, double ux, double uy,
+                         double p1x, double p1y, double p2x, double p2y, egg_contact *out) {
+    const double c2 = f.c2, sn2 = f.sn2;
+    out->normal[0] = c2 * ux - sn2 * uy;
+    out->normal[1] = sn2 * ux + c2 * uy;
+    to_global(s2, q2, c2, sn2, p1x, p1y, out->p1);
+    to_global(s2, q2, c2, sn2, p2x, p2y, out->p2);
+    to_global(s2, q2, c2, sn2, 0.5 * (p1x + p2x), 0.5 * (p1y + p2y), out->point);
+}
+
+// Two circles: the particular points (as the deepest points, the same two)
+// on the line of centres, in egg 2's frame; (ux, uy) from egg 1 to egg 2.
+struct CirclePoints {
+    double ux, uy, p1x, p1y, p2x, p2y;
+};
+inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    CirclePoints r;
+    unit(-T12.ox, -T12.oy, &r.ux, &r.uy);  // egg 1's centre is T12's offset; egg 2's the origin
+    r.p1x = T12.ox + s1.a * r.ux;
+    r.p1y = T12.oy + s1.a * r.uy;
+    r.p2x = -s2.a * r.ux;
+    r.p2y = -s2.a * r.uy;
+    return r;
+}
 
 // The boxes [-a, a] x [-bmax, bmax] about the two eggs' geometric centres
 // (each egg lies in its own): separated along one of their four axes, the
