@@ -30,8 +30,7 @@ struct PairWork {
     const egg_pose *q2;
     PairFrame f;
     Frame T21;             // egg 2's frame into egg 1's
-    double u1x, u1y;       // from egg 1's mass centre towards egg 2's, in egg 1's frame
-    double u2x, u2y;       // and the reverse, in egg 2's frame
+    PairStarts st;         // the searches' set-up (query.hpp)
     double m1g, m1x, m1y;  // search 1: egg 2's potential at P1, and P1 in egg 2's frame
     int evaluations;
 };
@@ -57,22 +56,56 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
     }
 }
 
+// EGG_LEVEL_DEPTH: the true depth, pair by pair.
+void solve_depth(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set, Chunk &ch) {
+    for (int k = begin; k < end; ++k) {
+        const int slot = k - begin;
+        const egg_shape &s1 = sc.shapes[sc.shape_of[pairs[k].i]], &s2 = sc.shapes[sc.shape_of[pairs[k].j]];
+        const egg_pose &q1 = sc.poses[pairs[k].i], &q2 = sc.poses[pairs[k].j];
+        ch.out[slot] = egg_contact{};
+        PairFrame f;
+        ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &f);
+        if (!ch.rejected[slot] && !boxes_apart(s1, s2, f.T12))
+            penetration_in_frame(s1, s2, q2, f, set, &ch.out[slot]);
+    }
+}
+
+// A pair's frame and set-up; false when it is settled (apart) or must go
+// through the one-at-a-time query (not on the lock-step path).
+enum class Route { kSettled, kOneAtATime, kLockstep };
+
+Route prepare(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, const Settings &set,
+              Level level, PairWork &w, bool *rejected) {
+    *rejected = !pair_frame(s1, q1, s2, q2, &w.f);
+    if (*rejected || boxes_apart(s1, s2, w.f.T12)) return Route::kSettled;  // (not touching: out stays zero)
+    const bool common = set.solver == EGG_SOLVER_NEWTON && start_samples(s1, s2) == 0 &&
+                        !(s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) &&
+                        !(level == Level::kContact && same_set(s1, s2, w.f.T12));
+    if (!common) return Route::kOneAtATime;
+    w.T21 = w.f.T12.inverse();
+    w.st = pair_starts(s1, s2, w.f.T12, w.T21);
+    if (deep_pair(w.st.near21, w.st.near12)) return Route::kOneAtATime;
+    w.s1 = &s1;
+    w.s2 = &s2;
+    w.q2 = &q2;
+    return Route::kLockstep;
+}
+
+// Fills lane l for a search along A's boundary towards B (map T), from two
+// starts (query.hpp).
+inline void fill_lane(LaneSearch &L, int l, const egg_shape &A, const egg_shape &B, const Frame &T,
+                      const TwoStarts &st) {
+    L.set_map(l, CurveMap(A, B, T));
+    LaneSearch::at(L.x1, l) = st.x1;
+    LaneSearch::at(L.y1, l) = st.y1;
+    LaneSearch::at(L.x2, l) = st.x2;
+    LaneSearch::at(L.y2, l) = st.y2;
+}
+
 // The contact of pairs[k], slot k - begin of the chunk.
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                                 Level level, Chunk &ch) {
-    if (level == Level::kDepth) {  // the true depth, pair by pair
-        for (int k = begin; k < end; ++k) {
-            const int slot = k - begin;
-            const egg_shape &s1 = sc.shapes[sc.shape_of[pairs[k].i]], &s2 = sc.shapes[sc.shape_of[pairs[k].j]];
-            const egg_pose &q1 = sc.poses[pairs[k].i], &q2 = sc.poses[pairs[k].j];
-            ch.out[slot] = egg_contact{};
-            PairFrame f;
-            ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &f);
-            if (!ch.rejected[slot] && !boxes_apart(s1, s2, f.T12))
-                penetration_in_frame(s1, s2, q2, f, set, &ch.out[slot]);
-        }
-        return;
-    }
+    if (level == Level::kDepth) return solve_depth(sc, pairs, begin, end, set, ch);
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
         ch.out[slot] = egg_contact{};
@@ -82,52 +115,21 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     int n1 = 0;
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
-        const egg_shape &s1 = sc.shapes[sc.shape_of[pairs[k].i]], &s2 = sc.shapes[sc.shape_of[pairs[k].j]];
-        const egg_pose &q1 = sc.poses[pairs[k].i], &q2 = sc.poses[pairs[k].j];
-        egg_contact &out = ch.out[slot];
-        out = egg_contact{};
-        PairWork &w = ch.work[slot];
-        ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &w.f);
-        if (ch.rejected[slot] || boxes_apart(s1, s2, w.f.T12)) continue;  // (not touching: out stays zero)
-        const bool common = set.solver == EGG_SOLVER_NEWTON && start_samples(s1, s2) == 0 &&
-                            !(s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) &&
-                            !(level == Level::kContact && same_set(s1, s2, w.f.T12));
-        if (!common) {
-            one_at_a_time(slot);
-            continue;
-        }
-        // gp_solve's set-up (query.cpp)
-        w.T21 = w.f.T12.inverse();
-        double c2x, c2y, c1x, c1y;
-        w.T21.apply(s2.xc, 0.0, &c2x, &c2y);
-        w.f.T12.apply(s1.xc, 0.0, &c1x, &c1y);
-        if (deep_pair(nearness(s1, c2x, c2y), nearness(s2, c1x, c1y))) {  // (query.hpp)
-            one_at_a_time(slot);
-            continue;
-        }
-        w.s1 = &s1;
-        w.s2 = &s2;
-        w.q2 = &q2;
-        w.u1x = c2x - s1.xc;
-        w.u1y = c2y;
-        w.u2x = c1x - s2.xc;
-        w.u2y = c1y;
-        ch.list[n1++] = slot;
+        ch.out[slot] = egg_contact{};
+        const Route route = prepare(sc.shapes[sc.shape_of[pairs[k].i]], sc.poses[pairs[k].i],
+                                    sc.shapes[sc.shape_of[pairs[k].j]], sc.poses[pairs[k].j], set, level,
+                                    ch.work[slot], &ch.rejected[slot]);
+        if (route == Route::kOneAtATime) one_at_a_time(slot);
+        if (route == Route::kLockstep) ch.list[n1++] = slot;
     }
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
 
-    // P1: egg 2's potential along egg 1's boundary, from the facing point
-    // and the point towards egg 2
+    // P1: egg 2's potential along egg 1's boundary, from the facing starts
     run_lockstep(
         ch.list, n1, set, goal,
         [&](LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            const egg_shape &A = *w.s1;
-            L.set_map(l, CurveMap(A, *w.s2, w.f.T12));
-            LaneSearch::at(L.x1, l) = A.a * w.u1x;
-            LaneSearch::at(L.y1, l) = A.b * w.u1y;
-            LaneSearch::at(L.x2, l) = A.b * w.u1x;
-            LaneSearch::at(L.y2, l) = A.a * w.u1y;
+            fill_lane(L, l, *w.s1, *w.s2, w.f.T12, facing_starts(*w.s1, w.st.u1x, w.st.u1y));
         },
         [&](const LaneSearch &L, int l, int slot) {
             PairWork &w = ch.work[slot];
@@ -153,26 +155,17 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     }
 
     // P2: egg 1's potential along egg 2's boundary, from P1's projection
-    // onto it and the point towards egg 1
+    // onto it and the facing point
     run_lockstep(
         ch.list, n2, set, goal,
         [&](LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            const egg_shape &A = *w.s2;
-            L.set_map(l, CurveMap(A, *w.s1, w.T21));
-            const double hx = w.m1x, hy = w.m1y;
-            const double Lh = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
-            LaneSearch::at(L.x1, l) = A.b * hx;
-            LaneSearch::at(L.y1, l) = A.a * hy * std::sqrt(Lh);
-            LaneSearch::at(L.x2, l) = A.a * w.u2x;
-            LaneSearch::at(L.y2, l) = A.b * w.u2y;
+            fill_lane(L, l, *w.s2, *w.s1, w.T21, hint_starts(*w.s2, w.m1x, w.m1y, w.st.u2x, w.st.u2y));
         },
         [&](const LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            // a positive P2 while P1 is inside (and, the pair not deep, egg 1 not inside egg 2): a
-            // missed valley, searched densely one at a time
-            if (L.fallback(l) || (!(LaneSearch::at(L.g, l) < 0.0) && w.m1g < 0.0)) {
-                one_at_a_time(slot);
+            if (L.fallback(l) || missed_valley(w.m1g, LaneSearch::at(L.g, l), w.st.near12)) {
+                one_at_a_time(slot);  // (a missed valley: searched densely there)
                 return;
             }
             GpResult r{};

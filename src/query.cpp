@@ -2,6 +2,19 @@
 // for, and the egg against a wall.  Everything is computed in egg 2's (or
 // the egg's) local frame from pose differences, and only the final points
 // are moved to global coordinates.
+//
+// The hot path, top to bottom:
+//   egg_contact_query (api.cpp: validation)
+//   -> pair_query_impl    bounding circles, frame (frame_of_pair), solver
+//   -> newton_dispatch    shape kinds: circles closed form, else newton_gp<>
+//   -> newton_gp          the two searches' objectives and starts
+//   -> gp_solve           P1, the verdict, P2, the deep and missed-valley checks
+//   -> newton_from        the starts (facing, hint, sampled), the second look
+//   -> newton_minimize    the modified Newton loop (newton.hpp)
+//   -> potential_along    egg B's potential along egg A's boundary (pair.hpp)
+//   <- finish_contact     overlap, normal, global points
+// The batch (batch.cpp) runs the same searches in lock-step (lockstep.hpp)
+// and hands every pair off this common path to pair_query.
 #include "query.hpp"
 
 #include "gsl_solver.hpp"
@@ -51,17 +64,14 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 template <class Search1, class Search2>
 GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21, Level level,
                   bool hard, bool local, Search1 search1, Search2 search2) {
-    double c2x, c2y, c1x, c1y;
-    T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
-    T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
-    const double near21 = nearness(s1, c2x, c2y), near12 = nearness(s2, c1x, c1y);
+    const PairStarts st = pair_starts(s1, s2, T12, T21);
+    const double near21 = st.near21, near12 = st.near12, u1x = st.u1x, u1y = st.u1y, u2x = st.u2x, u2y = st.u2y;
     const bool centre_in = near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
     // a verdict near a deep pair is confirmed (a near miss there may be a
     // missed valley); particular points are checked where a mass centre is
     // inside the other egg or nearer still (light overlaps hardly ever)
     const bool deep = local && deep_pair(near21, near12);
     const bool deep_points = local && min2(near21, near12) < kDeepPointsNearness;
-    const double u1x = c2x - s1.xc, u1y = c2y, u2x = c1x - s2.xc, u2y = c1y;
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
     r.converged = true;
@@ -101,11 +111,9 @@ GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, co
     r.p1y = m1.Y;
     Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
     r.evaluations += m2.evaluations;
-    // Egg 1's boundary enters egg 2; unless egg 1 lies inside egg 2 the
-    // boundaries cross, and egg 2's enters egg 1 as well: a positive P2 then
-    // means a missed valley, searched for densely (rare).  Deep pairs search
-    // densely anyway.
-    const bool missed = !(m2.g < 0.0) && m1.g < 0.0 && !(near12 < 0.0);
+    // a missed valley is searched for densely (rare); deep pairs search
+    // densely anyway
+    const bool missed = missed_valley(m1.g, m2.g, near12);
     if (missed || deep_points) {
         const Minimum again = search2(true, m1.X, m1.Y, u2x, u2y, goal, missed ? kDenseSamples : kDeepSamples);
         r.evaluations += again.evaluations;
@@ -300,22 +308,23 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     const AlongBoundary<Egg1, Egg2> along1{CurveMap(s1, s2, T12)};
     const AlongBoundary<Egg2, Egg1> along2{CurveMap(s2, s1, T21)};
     const int samples = start_samples(s1, s2);
-    // Starts: with a hint point h, the boundary point it projects to (x = a
-    // cos t, y = b sin t / sqrt(1 + K cos t) solved for t from h's x and y:
-    // exact on the boundary, sound on the flat blunt face as K -> 1);
-    // without, the point whose (ellipse) normal is along u; and the point in
-    // direction u.
+    // Starts (query.hpp): with a hint point, the boundary point it projects
+    // to, then the point whose (ellipse) normal is along u; without, that
+    // point, then the point in direction u.
     // (The searches work in the other egg's scaled frame; their points come
     // back in its plain frame.)
     auto starts = [&](const egg_shape &A, const egg_shape &B, const auto &along, bool hint, double hx, double hy,
                       double ux, double uy, Goal goal, int at_least) {
         const int n = by_arc_length(at_least) ? at_least : (samples > at_least ? samples : at_least);
+        // (two call sites: GCC inlines each into the hot clone; one call with
+        // either pair of starts costs 7% more instructions on light overlaps)
         Minimum m;
         if (hint) {
-            const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
-            m = newton_from(along, A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy, n, set, goal);
+            const TwoStarts st = hint_starts(A, hx, hy, ux, uy);
+            m = newton_from(along, st.x1, st.y1, st.x2, st.y2, n, set, goal);
         } else {
-            m = newton_from(along, A.a * ux, A.b * uy, A.b * ux, A.a * uy, n, set, goal);
+            const TwoStarts st = facing_starts(A, ux, uy);
+            m = newton_from(along, st.x1, st.y1, st.x2, st.y2, n, set, goal);
         }
         m.X *= B.a;
         m.Y *= B.b;

@@ -120,6 +120,47 @@ constexpr double kDeepPointsNearness = 0.15;
 // the reverse): the one test of the pair query and the batch.
 inline bool deep_pair(double near21, double near12) { return min2(near21, near12) < kDeepNearness; }
 
+// What the two particular-point searches start from (the pair query's and
+// the batch's set-up): each mass centre's nearness to the other egg, and the
+// directions between the centres.
+struct PairStarts {
+    double near21, near12;  // egg 2's mass centre's nearness to egg 1, and the reverse
+    double u1x, u1y;        // from egg 1's mass centre towards egg 2's, in egg 1's frame
+    double u2x, u2y;        // and the reverse, in egg 2's frame
+};
+
+inline PairStarts pair_starts(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21) {
+    double c2x, c2y, c1x, c1y;
+    T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
+    T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
+    return PairStarts{nearness(s1, c2x, c2y), nearness(s2, c1x, c1y), c2x - s1.xc, c2y, c1x - s2.xc, c1y};
+}
+
+// Starts of a search along A's boundary, as directions (x, y) ~ (cos t,
+// sin t).  Facing u (A's frame, towards the other egg): the point whose
+// (ellipse) normal is along u, and the point in direction u.
+struct TwoStarts {
+    double x1, y1, x2, y2;
+};
+inline TwoStarts facing_starts(const egg_shape &A, double ux, double uy) {
+    return TwoStarts{A.a * ux, A.b * uy, A.b * ux, A.a * uy};
+}
+// From a hint h (a point of A's frame near the answer): the boundary point
+// it projects to, x = a cos t, y = b sin t / sqrt(1 + K cos t) solved for t
+// from h's x and y (exact on the boundary, sound on the flat blunt face).
+// The second start is then the first facing one.
+inline TwoStarts hint_starts(const egg_shape &A, double hx, double hy, double ux, double uy) {
+    const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
+    return TwoStarts{A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy};
+}
+
+// Egg 1's boundary enters egg 2 (f2(P1) = m1g < 0) but P2 is not inside egg
+// 1 (m2g): unless egg 1 lies inside egg 2 (near12 < 0) the boundaries cross,
+// so egg 2's enters egg 1 too, and P2 sits in a valley the search missed.
+inline bool missed_valley(double m1g, double m2g, double near12) {
+    return !(m2g < 0.0) && m1g < 0.0 && !(near12 < 0.0);
+}
+
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
 // by anything): both minima are 0 and the particular points are anywhere.
 inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
