@@ -220,14 +220,13 @@ inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, cons
 // fifth of the near misses end here); the single-pair queries, mostly asked
 // about touching pairs, do without it.  Two circles skip it: their circles
 // are exact.
-// bmax comes from rmax, the box corner farthest from the mass centre
-// (geometry.cpp); the margin, far above the rounding of T12, keeps every pair
-// that touches to within 1e-12 of the sizes.
+// bmax from its closed form (geometry.hpp; recovering it from rmax, the box
+// corner's distance, cancels to 0 when b is below the rounding of a: a/b =
+// 4e9 made a touching pair "apart"); the margin, far above the rounding of
+// T12, keeps every pair that touches to within 1e-12 of the sizes.
 inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
     if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) return false;
-    const double A1 = s1.a - s1.xc, A2 = s2.a - s2.xc;
-    const double h1 = std::sqrt((s1.rmax - A1) * (s1.rmax + A1));
-    const double h2 = std::sqrt((s2.rmax - A2) * (s2.rmax + A2));
+    const double h1 = widest_halfwidth(s1.b, s1.K), h2 = widest_halfwidth(s2.b, s2.K);
     const double margin = 1e-12 * (s1.a + s2.a + h1 + h2);
     const double ac = std::fabs(T12.r00), as = std::fabs(T12.r10);  // |cos|, |sin| of the relative angle
     // along egg 2's axes: egg 1's centre is T12's offset

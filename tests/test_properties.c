@@ -52,6 +52,41 @@ static void test_extreme_grid(void **state) {
     assert_int_equal(mismatches, 0);
 }
 
+/* The batch's boxes for an egg far longer than wide (a/b = 4e9 to 1e12,
+   the fuzzer's case first): a unit egg lying 0.6 deep across its flank is
+   touching in the pair query and in the batch, at both levels.  (Box
+   heights recovered from the box corner's distance cancelled to 0 there.) */
+static void test_box_of_needle(void **state) {
+    const double as[] = {6871947673.6000004, 1e9, 1e12};
+    const double Ks[] = {0.0, 0.5};
+    size_t i, j;
+    (void)state;
+    for (i = 0; i < 3; ++i)
+        for (j = 0; j < 2; ++j) {
+            egg_shape s[2];
+            egg_pose q[2];
+            egg_pair pr = {0, 1};
+            int shape_of[2] = {0, 1}, count = -1, level;
+            egg_contact c, batch;
+            assert_int_equal(egg_shape_init(&s[0], 1.0, 1.0, 3.315618423383238e-315), EGG_OK);
+            assert_int_equal(egg_shape_init(&s[1], as[i], 1.6, Ks[j]), EGG_OK);
+            q[0].x = 1.0002441406246589;
+            q[0].y = 2.0 + (1.6 - s[1].b * sqrt(2.0 / (1.0 + sqrt((1.0 - Ks[j]) * (1.0 + Ks[j]))))); /* 0.6 deep */
+            q[0].theta = -12.600000000002268;
+            q[1].x = 2.5;
+            q[1].y = 0.0;
+            q[1].theta = 0.0;
+            if (Ks[j] > 0) q[1].x = 2.5 + s[1].xc - (-Ks[j] * as[i] / (1.0 + sqrt((1.0 - Ks[j]) * (1.0 + Ks[j])))); /* widest point under egg 1 */
+            egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c);
+            assert_int_equal(c.touching, 1);
+            for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+                assert_true(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, NULL, 1, NULL, &batch, 1, &count,
+                                               NULL) != EGG_EINVAL);
+                assert_int_equal(count, 1);
+            }
+        }
+}
+
 /* Where the eggs touch on their boxes' faces (tip to tip along the axes,
    side by side at the widest points), a pair that overlaps by 1e-9 of b is
    touching and one 1e-9 of b apart is not, in the pair queries and in the
@@ -316,6 +351,7 @@ int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_extreme_grid),
         cmocka_unit_test(test_box_faces),
+        cmocka_unit_test(test_box_of_needle),
         cmocka_unit_test(test_named_configurations),
         cmocka_unit_test(test_slide_through_contact),
         cmocka_unit_test(test_rotate_through_contact),
