@@ -192,6 +192,60 @@ struct Rim {
     }
 };
 
+// Where Newton does not converge on s(phi): a valley that is nearly a kink,
+// as when an egg with K -> 1 turns its support point across the flat blunt
+// face within a tiny angle (s' jumps there; s'' is huge on the face and
+// negative at its corners).  s'(phi) = n' . (P1 - P2) is exact wherever the
+// supports are, so its sign brackets the bottom: steps downhill, growing
+// fourfold, until s' changes sign, then bisection, to 1e-5 tol in angle (a
+// depth error below 1e-12 of the sizes at the default tol).  At most
+// max_iter evaluations; from where Newton stopped.
+Minimum kink_descent(const Separation &sep, const Minimum &from, const Settings &set) {
+    const double c0 = from.c, s0 = from.s;
+    auto at = [&](double x) {
+        double c = c0, s = s0;
+        rotate(&c, &s, x);
+        return sep(c, s);
+    };
+    PotentialAlong ea = at(0.0), eb{};
+    double xa = 0.0, xb = 0.0;
+    int evaluations = 1;
+    const double dir = ea.g1 > 0.0 ? -1.0 : 1.0;
+    bool bracketed = false;
+    for (double h = 1e-4; h < 2.0 && evaluations < set.max_iter; h *= 4.0) {
+        xb = xa + dir * h;
+        eb = at(xb);
+        ++evaluations;
+        if ((eb.g1 > 0.0) != (ea.g1 > 0.0)) {
+            bracketed = true;
+            break;
+        }
+        xa = xb;
+        ea = eb;
+    }
+    Minimum m = from;
+    m.evaluations += evaluations;
+    if (!bracketed) return m;
+    while (std::fabs(xb - xa) > 1e-5 * set.tol && evaluations < set.max_iter) {
+        const double xm = 0.5 * (xa + xb);
+        const PotentialAlong em = at(xm);
+        ++evaluations;
+        if ((em.g1 > 0.0) == (ea.g1 > 0.0)) {
+            xa = xm;
+            ea = em;
+        } else {
+            xb = xm;
+            eb = em;
+        }
+    }
+    const bool a_lower = ea.g <= eb.g;
+    double c = c0, s = s0;
+    rotate(&c, &s, a_lower ? xa : xb);
+    m = Minimum{c, s, a_lower ? ea.g : eb.g, 0.0, 0.0, from.evaluations + evaluations,
+                std::fabs(xb - xa) <= 1e-5 * set.tol};
+    return m;
+}
+
 MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set) {
     Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
     // Directions to start from: each boundary sample's normal, n for egg 1's
@@ -233,7 +287,8 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
         sep.w2.c = m.c2;
         sep.w2.s = m.sn2;
         const PotentialAlong e = sep(m.nc, m.ns);
-        const Minimum mm = newton_minimize(sep, e, m.nc, m.ns, set.tol, set.max_iter, Goal::kMinimum);
+        Minimum mm = newton_minimize(sep, e, m.nc, m.ns, set.tol, set.max_iter, Goal::kMinimum);
+        if (!mm.converged) mm = kink_descent(sep, mm, set);
         sep.supports(mm.c, mm.s);  // (the points where it stopped, to the search's tolerance)
         const double depth = mm.c * (sep.P1x - sep.P2x) + mm.s * (sep.P1y - sep.P2y);
         sep.evaluations += mm.evaluations;
@@ -282,7 +337,16 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
             other = k;
         }
     }
-    if (other >= 0 && samples[other].g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2) descend(samples[other]);
+    if (max2(s1.K, s2.K) > 0.9) {
+        for (int i = 0, k = 0, j = 0; i < 16; ++i) {
+            const double nc = std::cos(kTwoPi * i / 16), ns = std::sin(kTwoPi * i / 16);
+            k = r1.lowest(-nc, -ns, k);
+            j = r2.lowest(nc, ns, j);
+            descend(Sample{nc, ns, 0.0, r1.c[k], r1.s[k], r2.c[j], r2.s[j]});
+        }
+    } else if (other >= 0 && samples[other].g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2) {
+        descend(samples[other]);
+    }
     r.evaluations = sep.evaluations;
     r.converged = r.converged && sep.converged;
     return r;

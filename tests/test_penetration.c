@@ -102,7 +102,7 @@ static void check_pair(const egg_shape *s1, const egg_pose *q1, const egg_shape 
 
 static void test_shape_grid(void **state) {
     static const double ab[] = {1.0, 1.5, 2.0, 3.0, 4.0, 10.0, 20.0};
-    static const double Ks[] = {0.0, 0.3, 0.6, 0.9, 0.99, 0.999, 0.9999};
+    static const double Ks[] = {0.0, 0.3, 0.6, 0.9, 0.99, 0.999, 0.9999, 0.99999, 0.999999};
     static const double scales[] = {1.0, 1e-6, 1e3};
     test_rng r = {2024};
     worst w = {0, 0, 0, 0, 0};
@@ -135,6 +135,40 @@ static void test_shape_grid(void **state) {
     assert_true(w.depth <= 1.0);
     assert_true(w.normal <= 1.0);
     assert_true(w.points <= 1.0);
+    assert_true(w.opposite <= 1.0);
+}
+
+/* Flat faces: one egg at K from 0.9 to 1 - 1e-6 (a/b 0.15 to 2.6), the
+   other random (K to 0.97), pushed 0.01 to 1.9 of the smaller b past first
+   touch: every query converges (EGG_OK), within the stated accuracy of the
+   reference.  (Before: 7.5% EGG_ENOCONV at K >= 0.9999, where Newton on the
+   direction cannot converge in the face's V-shaped valley, and about 1% in
+   a wrong valley, silently, at K > 0.9.) */
+static void test_flat_faces(void **state) {
+    test_rng r = {77};
+    worst w = {0, 0, 0, 0, 0};
+    int i;
+    (void)state;
+    for (i = 0; i < 240; ++i) {
+        const double b1 = rng_range(&r, 0.15, 2.6), K1 = 1.0 - pow(10.0, rng_range(&r, -6.0, -1.0));
+        const double ab = pow(10.0, rng_range(&r, -0.5, 0.5)), a2 = sqrt(ab) * rng_range(&r, 0.3, 2.0), b2 = a2 / ab;
+        const double phi = rng_range(&r, 0.0, 6.283185307179586);
+        egg_shape s1, s2;
+        egg_pose q1 = {0.0, 0.0, 0.0}, q2 = {0.0, 0.0, 0.0};
+        double d;
+        q1.theta = rng_range(&r, -3.2, 3.2);
+        q2.theta = rng_range(&r, -3.2, 3.2);
+        assert_int_equal(egg_shape_init(&s1, 1.0, b1, K1), EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, a2, b2, rng_range(&r, 0.0, 0.97)), EGG_OK);
+        d = contact_distance(&s1, &q1, &s2, q2, cos(phi), sin(phi)) - fmin(b1, b2) * rng_range(&r, 0.01, 1.9);
+        q2.x = d * cos(phi);
+        q2.y = d * sin(phi);
+        check_pair(&s1, &q1, &s2, &q2, &w);
+    }
+    print_message("flat faces, %d deep pairs: depth error %.3g of 1e-9 min(b) + 1e-6 depth, normal %.3g of 1e-6 rad\n",
+                  w.n, w.depth, w.normal);
+    assert_true(w.depth <= 1.0);
+    assert_true(w.normal <= 1.0);
     assert_true(w.opposite <= 1.0);
 }
 
@@ -335,6 +369,7 @@ int main(void) {
         cmocka_unit_test(test_solvers_agree),
         cmocka_unit_test(test_unconverged_but_apart),
         cmocka_unit_test(test_shape_grid),
+        cmocka_unit_test(test_flat_faces),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
