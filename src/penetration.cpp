@@ -436,7 +436,10 @@ int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &
                       const Settings &set, egg_contact *out) {
     *out = egg_contact{};
     PairFrame f;
-    if (!pair_frame(s1, q1, s2, q2, &f)) return EGG_OK;  // apart
+    // apart by the bounding circles or by the boxes (query.hpp: exact), as
+    // in the batch: no search can then report an overlap (an ellipse with
+    // a/b = 1e48 has defeated it), and the two paths agree by construction
+    if (!pair_frame(s1, q1, s2, q2, &f) || boxes_apart(s1, s2, f.T12)) return EGG_OK;
     return penetration_in_frame(s1, s2, q2, f, set, out);
 }
 
@@ -446,14 +449,6 @@ int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pos
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
                         : set.solver == EGG_SOLVER_GSL ? gsl_mtd(s1, s2, f.T12, set)
                                                        : newton_mtd(s1, s2, f.T12, set);
-    // An unconverged search's estimate may claim an overlap where the boxes
-    // (query.hpp: exact) prove the pair apart (a needle with a/b = 1e48 and
-    // a tolerance of 1e-317 defeats every search): then the verdict is theirs,
-    // certain, as the batch's (which tests the boxes first).
-    if (!r.converged && boxes_apart(s1, s2, f.T12)) {
-        out->iterations = r.evaluations;
-        return EGG_OK;
-    }
     int status = r.converged ? EGG_OK : EGG_ENOCONV;
     int evaluations = r.evaluations;
     if (set.solver == EGG_SOLVER_CHECKED && !circles) {

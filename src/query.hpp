@@ -217,9 +217,9 @@ inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, cons
 // (each egg lies in its own): separated along one of their four axes, the
 // eggs are apart.  Exact, and cheap next to a Newton search: the batch runs
 // it on every pair that passes the bounding circles (in a granular gas a
-// fifth of the near misses end here); the single-pair queries, mostly asked
-// about touching pairs, do without it.  Two circles skip it: their circles
-// are exact.
+// fifth of the near misses end here), and so does the depth query (1% of
+// its cost); the GP pair queries, mostly asked about touching pairs, do
+// without it.  Two circles skip it: their circles are exact.
 // bmax from its closed form (geometry.hpp; recovering it from rmax, the box
 // corner's distance, cancels to 0 when b is below the rounding of a: a/b =
 // 4e9 made a touching pair "apart"); the margin, far above the rounding of
@@ -242,8 +242,9 @@ inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T
 // then the frame.
 bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f);
 
-// penetration_query past the bounding circles, from the pair's frame; out
-// zeroed by the caller (the batch, which has the frame already).
+// penetration_query past the bounding circles and the boxes, from the
+// pair's frame; out zeroed by the caller (the batch, which has the frame
+// already).
 int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
                          const Settings &set, egg_contact *out);
 
