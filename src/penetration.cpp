@@ -338,12 +338,33 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
         }
     }
     if (max2(s1.K, s2.K) > 0.9) {
-        for (int i = 0, k = 0, j = 0; i < 16; ++i) {
-            const double nc = std::cos(kTwoPi * i / 16), ns = std::sin(kTwoPi * i / 16);
+        // A flat face: the rim's samples (their normals bunch at the face's
+        // corners) can miss the valley of the minimum.  s and s' exactly, at
+        // 16 evenly spaced directions; each valley between two of them (s'
+        // turning from negative to positive) searched from its lower side.
+        constexpr int kEven = 16;
+        Sample even[kEven];
+        double slope[kEven];
+        for (int i = 0, k = 0, j = 0; i < kEven; ++i) {
+            const double nc = std::cos(kTwoPi * i / kEven), ns = std::sin(kTwoPi * i / kEven);
             k = r1.lowest(-nc, -ns, k);
             j = r2.lowest(nc, ns, j);
-            descend(Sample{nc, ns, 0.0, r1.c[k], r1.s[k], r2.c[j], r2.s[j]});
+            sep.w1.c = r1.c[k];
+            sep.w1.s = r1.s[k];
+            sep.w2.c = r2.c[j];
+            sep.w2.s = r2.s[j];
+            const PotentialAlong e = sep(nc, ns);
+            even[i] = Sample{nc, ns, e.g, sep.w1.c, sep.w1.s, sep.w2.c, sep.w2.s};
+            slope[i] = e.g1;
         }
+        for (int i = 0; i < kEven; ++i) {
+            const int next = (i + 1) % kEven;
+            if (slope[i] < 0.0 && slope[next] > 0.0) descend(even[i].g <= even[next].g ? even[i] : even[next]);
+        }
+        // and the V itself: the face's normal as the direction (n from egg 1
+        // to egg 2, in egg 2's frame), the support point at the face's middle
+        if (s1.K > 0.9) descend(Sample{-T.r00, -T.r10, 0.0, -1.0, 0.0, samples[best].c2, samples[best].sn2});
+        if (s2.K > 0.9) descend(Sample{1.0, 0.0, 0.0, samples[best].c1, samples[best].sn1, -1.0, 0.0});
     } else if (other >= 0 && samples[other].g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2) {
         descend(samples[other]);
     }
