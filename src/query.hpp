@@ -220,6 +220,9 @@ inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, cons
 // fifth of the near misses end here), and so does the depth query (1% of
 // its cost); the GP pair queries, mostly asked about touching pairs, do
 // without it.  Two circles skip it: their circles are exact.
+// Beyond this aspect ratio the GP pair queries test the boxes too.
+constexpr double kNeedleAspect = 1e6;
+
 // bmax from its closed form (geometry.hpp; recovering it from rmax, the box
 // corner's distance, cancels to 0 when b is below the rounding of a: a/b =
 // 4e9 made a touching pair "apart"); the margin, far above the rounding of

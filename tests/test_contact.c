@@ -436,6 +436,31 @@ static void test_needle_thinner_than_rounding(void **state) {
     print_message("needles: %d placements, every verdict geometric\n", cases);
 }
 
+/* Two needles of a/b = 1e34, one across the other's axis but 1.3e33 short of
+   it (the fuzzer's pair): apart, in the pair queries and in the batch (the
+   boxes settle needles, src/query.hpp). */
+static void test_crossed_needles(void **state) {
+    egg_shape s[2];
+    const egg_pose q[2] = {{5.5640403364587217e-309, 3.4118962160792753e-288, 1.5019248545182769e-307},
+                           {1.5183976318033763e-47, -7.5288929608489629e+33, 1.1125369292826755e-307}};
+    const int shape_of[2] = {0, 1};
+    const egg_pair pr = {0, 1};
+    egg_contact c, bc[1];
+    int t = -1, nc = -1, level;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s[0], 6.2307562302417929e+33, 0.6, 9.1549009135328562e-06), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 0.59999999999857245, 6.2307562298187272e+33, 0.6), EGG_OK);
+    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 0);
+    assert_int_equal(egg_touching(&s[1], &q[1], &s[0], &q[0], NULL, &t), EGG_OK);
+    assert_int_equal(t, 0);
+    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, NULL, 1, NULL, bc, 1, &nc, NULL),
+                         EGG_OK);
+        assert_int_equal(nc, 0);
+    }
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, zero, junk, edited;
     egg_pose q = {0.0, 0.0, 0.0}, q2 = {0.5, 0.0, 0.0}, qnan = {NAN, 0.0, 0.0}, qinf = {0.0, INFINITY, 0.0};
@@ -523,6 +548,7 @@ int main(void) {
         cmocka_unit_test(test_normal_as_overlap_vanishes),
         cmocka_unit_test(test_circle_normals),
         cmocka_unit_test(test_needle_thinner_than_rounding),
+        cmocka_unit_test(test_crossed_needles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
