@@ -83,7 +83,8 @@ typedef struct egg_pose {
 typedef struct egg_options {
     int solver;          /* EGG_SOLVER_NEWTON, EGG_SOLVER_GSL or EGG_SOLVER_CHECKED */
     int max_iter;        /* iterations allowed to one particular-point search (1 to 100000) */
-    double tol;          /* convergence tolerance on the boundary parameter t (rad, > 0) */
+    double tol;          /* convergence tolerance on the boundary parameter t (rad, > 0;
+                            above 0.1 taken as 0.1) */
     double check_tol;    /* EGG_SOLVER_CHECKED: largest overlap difference accepted,
                             relative to min(b1, b2) (>= 0) */
     double reserved[4];  /* room to grow; egg_options_default sets it to zero */

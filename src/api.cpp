@@ -18,6 +18,7 @@ bool finite_pose(const egg_pose *q) {
 bool finite2(const double *v) { return v != nullptr && std::isfinite(v[0]) && std::isfinite(v[1]); }
 
 constexpr int kMaxIterLimit = 100000;
+constexpr double kMaxTol = 0.1;  // rad
 
 // The settings of egg_options_default.
 constexpr egg::Settings kDefaults{EGG_SOLVER_NEWTON, 50, 1e-7, 1e-6};
@@ -34,7 +35,11 @@ bool read_options(const egg_options *o, egg::Settings *set) {
     if (o->max_iter < 1 || o->max_iter > kMaxIterLimit || !(o->tol > 0.0) || !std::isfinite(o->tol) ||
         !(o->check_tol >= 0.0) || !std::isfinite(o->check_tol))
         return false;
-    *set = egg::Settings{o->solver, o->max_iter, o->tol, o->check_tol};
+    // A step below tol ends a search with the value extrapolated over it; a
+    // tol of 1 rad or more (the trust region's step) would end every search
+    // at its start with an extrapolation over a whole radian (tol = 1e184
+    // made a false contact): tolerances above kMaxTol are taken as kMaxTol.
+    *set = egg::Settings{o->solver, o->max_iter, o->tol < kMaxTol ? o->tol : kMaxTol, o->check_tol};
     return true;
 }
 

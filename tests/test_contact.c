@@ -461,6 +461,31 @@ static void test_crossed_needles(void **state) {
     }
 }
 
+/* A tolerance of 1 rad or more would end every search at its start, with
+   the value extrapolated over a whole radian (the fuzzer's tol = 3.4e184
+   made a false contact): tolerances above 0.1 rad act as 0.1, to the bit. */
+static void test_huge_tolerance(void **state) {
+    egg_shape s1, s2;
+    const egg_pose q1 = {1000000, -500000, 1}, q2 = {999997.50000014901, -499999, 2};
+    const double tols[] = {3.38335e+184, 10.0, 1.0};
+    egg_options o;
+    egg_contact c, ref;
+    size_t i;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s1, 2.0000000000000071, 0.046697998046875001, 0.99999999999997158), EGG_OK);
+    assert_int_equal(egg_shape_init(&s2, 1.3999999999999999, 1.1995155558282826, 0.83374999999999999), EGG_OK);
+    egg_options_default(&o);
+    o.max_iter = 7;
+    o.tol = 0.1;
+    assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, &o, &ref), EGG_OK);
+    assert_int_equal(ref.touching, 0);
+    for (i = 0; i < 3; ++i) {
+        o.tol = tols[i];
+        assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, &o, &c), EGG_OK);
+        assert_memory_equal(&c, &ref, sizeof c);
+    }
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, zero, junk, edited;
     egg_pose q = {0.0, 0.0, 0.0}, q2 = {0.5, 0.0, 0.0}, qnan = {NAN, 0.0, 0.0}, qinf = {0.0, INFINITY, 0.0};
@@ -549,6 +574,7 @@ int main(void) {
         cmocka_unit_test(test_circle_normals),
         cmocka_unit_test(test_needle_thinner_than_rounding),
         cmocka_unit_test(test_crossed_needles),
+        cmocka_unit_test(test_huge_tolerance),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
