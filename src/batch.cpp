@@ -60,18 +60,14 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
 void solve_depth(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set, Chunk &ch) {
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
-        const egg_shape &s1 = sc.shapes[sc.shape_of[pairs[k].i]], &s2 = sc.shapes[sc.shape_of[pairs[k].j]];
-        const egg_pose &q1 = sc.poses[pairs[k].i], &q2 = sc.poses[pairs[k].j];
-        ch.out[slot] = egg_contact{};
-        PairFrame f;
-        ch.rejected[slot] = !pair_frame(s1, q1, s2, q2, &f);
-        if (!ch.rejected[slot] && !boxes_apart(s1, s2, f.T12))
-            penetration_in_frame(s1, s2, q2, f, set, &ch.out[slot]);
+        const egg_pair &p = pairs[k];
+        penetration_query(sc.shapes[sc.shape_of[p.i]], sc.poses[p.i], sc.shapes[sc.shape_of[p.j]], sc.poses[p.j], set,
+                          &ch.out[slot], &ch.rejected[slot]);
     }
 }
 
-// A pair's frame and set-up; false when it is settled (apart) or must go
-// through the one-at-a-time query (not on the lock-step path).
+// A pair's frame and set-up, and its way on: settled (apart), the
+// one-at-a-time query, or the lock-step searches.
 enum class Route { kSettled, kOneAtATime, kLockstep };
 
 Route prepare(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, const Settings &set,

@@ -113,13 +113,7 @@ inline bool shape_valid(const egg_shape *sh) {
     return sh != nullptr && sh->check == shape_fingerprint(*sh);
 }
 
-// Area, mass centre abscissa and polar moment about it, in closed form
-// (metrics.cpp).
-struct MassIntegrals {
-    double area, xc, J;
-};
-MassIntegrals mass_integrals(double a, double b, double K);
-// Its xc alone (what egg_shape_init needs).
+// The mass centre's local abscissa xc, in closed form (metrics.cpp).
 double mass_centre(double a, double K);
 
 // Largest distance from the mass centre to the boundary.

@@ -332,11 +332,17 @@ double mass_centre(double a, double K) {
     return -0.125 * K * a * hyp2f1(kMoment, g.z, g.w, g.log_w) / hyp2f1(kArea, g.z, g.w, g.log_w);
 }
 
+namespace {
+
+// Area and polar moment about the mass centre, in closed form.
+struct MassIntegrals {
+    double area, J;
+};
+
 MassIntegrals mass_integrals(double a, double b, double K) {
     MassIntegrals r;
     if (K == 0.0) {
         r.area = kPi * a * b;
-        r.xc = 0.0;
         r.J = 0.25 * r.area * (a * a + b * b);
         return r;
     }
@@ -346,10 +352,11 @@ MassIntegrals mass_integrals(double a, double b, double K) {
     const double area = kPi * f_area, xc = -0.125 * K * f_moment / f_area;  // in units of a and b
     const double ix = kPi * (f_area - 0.75 * f_second), iy = 0.25 * kPi * f_moment;
     r.area = a * b * area;
-    r.xc = a * xc;
     r.J = a * b * (a * a * (ix - area * xc * xc) + b * b * iy);
     return r;
 }
+
+}  // namespace
 
 double bounding_radius(const egg_shape &sh) {
     if (sh.kind != EGG_KIND_EGG) return max2(sh.a, sh.b);

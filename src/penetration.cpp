@@ -454,18 +454,15 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
 }  // namespace
 
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                      const Settings &set, egg_contact *out) {
+                      const Settings &set, egg_contact *out, bool *circles_apart) {
     *out = egg_contact{};
     PairFrame f;
-    // apart by the bounding circles or by the boxes (query.hpp: exact), as
-    // in the batch: no search can then report an overlap (an ellipse with
-    // a/b = 1e48 has defeated it), and the two paths agree by construction
-    if (!pair_frame(s1, q1, s2, q2, &f) || boxes_apart(s1, s2, f.T12)) return EGG_OK;
-    return penetration_in_frame(s1, s2, q2, f, set, out);
-}
-
-int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
-                         const Settings &set, egg_contact *out) {
+    const bool apart = !pair_frame(s1, q1, s2, q2, &f);
+    if (circles_apart) *circles_apart = apart;
+    // apart by the bounding circles or by the boxes (query.hpp: exact): no
+    // search can then report an overlap (an ellipse with a/b = 1e48 has
+    // defeated it)
+    if (apart || boxes_apart(s1, s2, f.T12)) return EGG_OK;
     const bool circles = s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
                         : set.solver == EGG_SOLVER_GSL ? gsl_mtd(s1, s2, f.T12, set)

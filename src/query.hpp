@@ -63,9 +63,10 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
                const Settings &set, Level level, egg_contact *out);
 
 // The true depth (minimum translation distance) and common normal
-// (penetration.cpp); status as pair_query.
+// (penetration.cpp); status as pair_query.  *circles_apart (for the batch's
+// statistics): the bounding circles settled the pair.
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                      const Settings &set, egg_contact *out);
+                      const Settings &set, egg_contact *out, bool *circles_apart = nullptr);
 
 // origin and normal finite, normal non-zero (normalised here).
 int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
@@ -161,6 +162,10 @@ inline bool missed_valley(double m1g, double m2g, double near12) {
     return !(m2g < 0.0) && m1g < 0.0 && !(near12 < 0.0);
 }
 
+// Beyond this aspect ratio the GP pair queries test the boxes too: along a
+// needle the boundary parameter cannot resolve the other egg (query.cpp).
+constexpr double kNeedleAspect = 1e6;
+
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
 // by anything): both minima are 0 and the particular points are anywhere.
 inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
@@ -219,10 +224,8 @@ inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, cons
 // it on every pair that passes the bounding circles (in a granular gas a
 // fifth of the near misses end here), and so does the depth query (1% of
 // its cost); the GP pair queries, mostly asked about touching pairs, do
-// without it.  Two circles skip it: their circles are exact.
-// Beyond this aspect ratio the GP pair queries test the boxes too.
-constexpr double kNeedleAspect = 1e6;
-
+// without it, but for needles (kNeedleAspect).  Two circles skip it: their
+// circles are exact.
 // bmax from its closed form (geometry.hpp; recovering it from rmax, the box
 // corner's distance, cancels to 0 when b is below the rounding of a: a/b =
 // 4e9 made a touching pair "apart"); the margin, far above the rounding of
@@ -244,12 +247,6 @@ inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T
 // The bounding-circle test of egg_precheck (false: apart, nothing to solve),
 // then the frame.
 bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f);
-
-// penetration_query past the bounding circles and the boxes, from the
-// pair's frame; out zeroed by the caller (the batch, which has the frame
-// already).
-int penetration_in_frame(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
-                         const Settings &set, egg_contact *out);
 
 // A touching pair's contact from its particular points (level kContact):
 // overlap, normal (made continuous below a tiny overlap), global points.
