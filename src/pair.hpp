@@ -37,6 +37,17 @@ inline void unit(double x, double y, double *c, double *s) {
     *s = y * r;
 }
 
+// unit() for a difference of two centres, which may be as short as 1e-160
+// (nearly coincident circles): scaled first, so that its square does not
+// go subnormal and the result stays a unit vector.  Kept apart from unit(),
+// whose hot-path callers never see such vectors (the branch costs them 2%).
+inline void unit_scaled(double x, double y, double *c, double *s) {
+    const double m = max2(std::fabs(x), std::fabs(y));
+    if (m > 1e-145) return unit(x, y, c, s);  // (the square keeps its digits)
+    if (!(m > 0.0)) return unit(0.0, 0.0, c, s);  // (zero or NaN: (1, 0))
+    unit(x / m, y / m, c, s);
+}
+
 // Frame of shape sa at pose qa into the local frame of shape sb at pose qb.
 // Only differences of poses enter, so far-from-origin pairs lose nothing.
 // cb, sn_b: cos and sin of qb.theta (the caller needs them for output too).

@@ -456,20 +456,18 @@ EGG_INLINE int finish_contact(const egg_shape &s1, const egg_shape &s2, const eg
                               egg_contact *out) {
     out->touching = 1;
     out->status = status;
-    double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y;
+    double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y, ux, uy;
     const double h = norm2(nx, ny);
     const double h_small = 1e-7 * min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
     if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) {
         // P1 - P2 lies on the line of centres, but as a difference of two
         // points it cancels at small overlaps: the line itself, exact (from
         // egg 1's centre, T12's offset, towards egg 2's, the origin)
-        nx = 0.0 - f.T12.ox;
-        ny = 0.0 - f.T12.oy;
-    } else if (h < h_small) {
-        small_overlap_normal(s1, s2, f.T12, r, h, h_small, set, &nx, &ny, &evaluations);
+        unit_scaled(0.0 - f.T12.ox, 0.0 - f.T12.oy, &ux, &uy);
+    } else {
+        if (h < h_small) small_overlap_normal(s1, s2, f.T12, r, h, h_small, set, &nx, &ny, &evaluations);
+        unit(nx, ny, &ux, &uy);
     }
-    double ux, uy;
-    unit(nx, ny, &ux, &uy);
     out->iterations = evaluations;
     out->overlap = h;
     write_points(s2, q2, f, ux, uy, r.p1x, r.p1y, r.p2x, r.p2y, out);

@@ -210,7 +210,7 @@ struct CirclePoints {
 };
 inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
     CirclePoints r;
-    unit(-T12.ox, -T12.oy, &r.ux, &r.uy);  // egg 1's centre is T12's offset; egg 2's the origin
+    unit_scaled(-T12.ox, -T12.oy, &r.ux, &r.uy);  // egg 1's centre is T12's offset; egg 2's the origin
     r.p1x = T12.ox + s1.a * r.ux;
     r.p1y = T12.oy + s1.a * r.uy;
     r.p2x = -s2.a * r.ux;

@@ -486,6 +486,25 @@ static void test_huge_tolerance(void **state) {
     }
 }
 
+/* Two circles whose centres are 1e-160 apart (the fuzzer's pair): the
+   squared distance is subnormal, and the normals of the GP contact and the
+   depth must still be unit vectors. */
+static void test_coincident_circles(void **state) {
+    egg_shape s1, s2;
+    const egg_pose q1 = {7.5888483201215469e-321, 8.0868664911295234e-320, 4.6566128730943167e-10},
+                   q2 = {7.4583407312002064e-161, 1.0609978954875768e-312, -1.0295115158561404e-86};
+    egg_contact c;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s1, 1.0, 1.0, 0.0), EGG_OK);
+    assert_int_equal(egg_shape_init(&s2, 1.6, 1.6, 0.0), EGG_OK);
+    assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(hypot(c.normal[0], c.normal[1]) - 1.0) < 1e-15);
+    assert_int_equal(egg_penetration_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 1);
+    assert_true(fabs(hypot(c.normal[0], c.normal[1]) - 1.0) < 1e-15);
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, zero, junk, edited;
     egg_pose q = {0.0, 0.0, 0.0}, q2 = {0.5, 0.0, 0.0}, qnan = {NAN, 0.0, 0.0}, qinf = {0.0, INFINITY, 0.0};
@@ -575,6 +594,7 @@ int main(void) {
         cmocka_unit_test(test_needle_thinner_than_rounding),
         cmocka_unit_test(test_crossed_needles),
         cmocka_unit_test(test_huge_tolerance),
+        cmocka_unit_test(test_coincident_circles),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
