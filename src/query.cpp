@@ -497,10 +497,12 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     if (!frame_of_pair(s1, q1, s2, q2, &f)) return EGG_OK;
     const Frame &T12 = f.T12;
     // Needles (a/b beyond 1e6, to 1e100) are thinner than the rounding of
-    // the boundary parameter can resolve along them: their searches can
-    // report anything, so the boxes (exact) settle what they can first, as
-    // in the batch.  (Milder shapes skip the test: a compare.)
-    if (max2(s1.aspect, s2.aspect) > kNeedleAspect && boxes_apart(s1, s2, T12)) return EGG_OK;
+    // the boundary parameter can resolve along them, and a blunt face flat to
+    // 1 - K below 1e-9 leaves the potential near it rounding noise: their
+    // searches can report anything, so the boxes (exact) settle what they
+    // can first, as in the batch.  (Milder shapes skip the test: a compare.)
+    if ((max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK) && boxes_apart(s1, s2, T12))
+        return EGG_OK;
 
     // (for kTouching the containment test covers the same set)
     if (level == Level::kContact && same_set(s1, s2, T12)) {

@@ -165,6 +165,9 @@ inline bool missed_valley(double m1g, double m2g, double near12) {
 // Beyond this aspect ratio the GP pair queries test the boxes too: along a
 // needle the boundary parameter cannot resolve the other egg (query.cpp).
 constexpr double kNeedleAspect = 1e6;
+// and beyond this K (a blunt face flat to 1e-9): near the face the potential
+// is rounding noise (K = 1 - 4e-15 made a false contact).
+constexpr double kFlatFaceK = 1.0 - 1e-9;
 
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
 // by anything): both minima are 0 and the particular points are anywhere.

@@ -461,6 +461,32 @@ static void test_crossed_needles(void **state) {
     }
 }
 
+/* A blunt face flat to 1 - K = 4e-15 leaves the potential near it rounding
+   noise: the fuzzer's pair, which the boxes prove apart, was a GP contact
+   (overlap 0.57) while GSL, the depth and the batch said apart.  The GP
+   queries now test the boxes for such shapes too. */
+static void test_flat_face_thinner_than_rounding(void **state) {
+    egg_shape s[2];
+    const egg_pose q[2] = {{2.0, 6.0957819383892999e-320, 0.5625},
+                           {0.29999999999999999, 5.5626846462680035e-309, 1.6996415770136562e+184}};
+    const int shape_of[2] = {0, 1};
+    const egg_pair pr = {0, 1};
+    egg_contact c, bc[1];
+    int t = -1, nc = -1, level;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s[0], 2.0, 0.5, 1.0 - ldexp(1.0, -48)), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 0.0625, 0.062506103515624994, 0.69999999999999996), EGG_OK);
+    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
+    assert_int_equal(c.touching, 0);
+    assert_int_equal(egg_touching(&s[0], &q[0], &s[1], &q[1], NULL, &t), EGG_OK);
+    assert_int_equal(t, 0);
+    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, NULL, 1, NULL, bc, 1, &nc, NULL),
+                         EGG_OK);
+        assert_int_equal(nc, 0);
+    }
+}
+
 /* A tolerance of 1 rad or more would end every search at its start, with
    the value extrapolated over a whole radian (the fuzzer's tol = 3.4e184
    made a false contact): tolerances above 0.1 rad act as 0.1, to the bit. */
@@ -593,6 +619,7 @@ int main(void) {
         cmocka_unit_test(test_circle_normals),
         cmocka_unit_test(test_needle_thinner_than_rounding),
         cmocka_unit_test(test_crossed_needles),
+        cmocka_unit_test(test_flat_face_thinner_than_rounding),
         cmocka_unit_test(test_huge_tolerance),
         cmocka_unit_test(test_coincident_circles),
     };
