@@ -6,20 +6,27 @@
 //   s'(phi) = n'.(P1 - P2),   s''(phi) = rho1 + rho2 - s
 // (rho: the radii of curvature at the support points).  The depth is the
 // global minimum of s, positive exactly when the eggs overlap (the
-// separating-axis theorem; eggs are convex).  Starts: the normals of 8
-// boundary samples of each egg (Rim), their separations bounded from below
-// by the other egg's best sample; from the lowest, Newton on (phi, t1, t2)
-// together (joint_mtd), or where that fails the nested search (Newton on
-// phi, the method of the particular points, each support point by an inner
-// Newton search: Separation); a second valley when its samples allow a lower
-// minimum.  Support points come from the boundary parameter, not the
-// potential: no ghost zone enters.
+// separating-axis theorem; eggs are convex).  The search, from 8 boundary
+// samples of each egg spread in normal angle (Rim):
+//  - light pairs, the common case: s at the normals of one egg's samples
+//    (Fan), that egg's support point exact, the other's its best sample;
+//    from the lowest, Newton on (phi, t1, t2) together (joint_mtd; where it
+//    gives up, the nested search nested_mtd); then from the lowest other
+//    sampled valley that may hide a lower minimum, and from every sample
+//    below the minimum found;
+//  - deep pairs (beyond kLightDepth) and flat faces (K > 0.9): both eggs'
+//    16 directions, a descent from every sampled valley that may hide a
+//    lower minimum, and s and s' exactly at 16 even directions, every valley
+//    between them searched.
+// Support points come from the boundary parameter, not the potential: no
+// ghost zone enters.
 #include "query.hpp"
 
 #include "gsl_solver.hpp"
 #include "support.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace egg {
 namespace {
@@ -97,10 +104,11 @@ struct MtdResult {
 bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
                double sn1, double c2, double sn2, const Settings &set, MtdResult *out) {
     const int iterations = set.max_iter < 30 ? set.max_iter : 30;
+    double last_step = 0.0;  // the last step, when not shortened
     for (int it = 0; it < iterations; ++it) {
         const CurvePoint p = curve_point(s1, c1, sn1), q = curve_point(s2, c2, sn2);
         const double ux = T.r00 * nc + T.r10 * ns, uy = T.r01 * nc + T.r11 * ns;    // n in egg 1's frame
-        const double vx = T.r10 * nc - T.r00 * ns, vy = T.r11 * nc - T.r01 * ns;    // n' in egg 1's frame
+        const double vx = -uy, vy = ux;  // n' in egg 1's frame (T turns by a rotation: the same bits)
         const double G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
         const double G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
         double P1x, P1y;
@@ -126,7 +134,13 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
         rotate(&c1, &sn1, dt1);
         rotate(&c2, &sn2, dt2);
         out->evaluations += 2;
-        if (std::fabs(dphi) < set.tol && std::fabs(dt1) < set.tol && std::fabs(dt2) < set.tol) {
+        // Converged when the step is below tol, or (quadratic convergence:
+        // each step about the last one squared times a constant, which the
+        // last two steps measure) when the step after this one would be below
+        // 1e-3 tol.  Either leaves an error far below tol.
+        const double step = max2(std::fabs(dphi), max2(std::fabs(dt1), std::fabs(dt2)));
+        const bool quadratic = step < 0.1 * last_step;  // (last_step is 0 after a shortened step)
+        if (step < set.tol || (quadratic && step * step * step < 1e-3 * set.tol * last_step * last_step)) {
             // converged: the points where the last step lands
             const CurvePoint pe = curve_point(s1, c1, sn1), qe = curve_point(s2, c2, sn2);
             T.apply(pe.x, pe.y, &out->P1x, &out->P1y);
@@ -138,36 +152,76 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
             out->converged = true;
             return true;
         }
+        last_step = longest <= 1.0 ? step : 0.0;
     }
     return false;
 }
 
-constexpr int kRim = 8;  // boundary samples per egg (a multiple of 4: tips, flanks, blunt end)
+constexpr int kRim = 8;  // boundary samples per egg (tips, flanks, blunt end; a power of 2: indices wrap by a mask)
 
-// kRim boundary points of an egg, in egg 2's frame (map T from the egg's
-// own), with their outward unit normals, spread evenly in normal angle (the
-// ellipse's support points of evenly spaced directions: the tips, the
-// flanks and the blunt end among them, where the curvature radius is
-// largest or smallest).
+// kRim boundary points of an egg with their outward unit normals, spread
+// evenly in normal angle (the ellipse's support points of evenly spaced
+// directions: the tips, the flanks and the blunt end among them, where the
+// curvature radius is largest or smallest).  Made in the egg's own frame,
+// where they mirror in pairs across the axis and the tips are closed forms
+// (three curve points, not eight), then moved into egg 2's frame.
 struct Rim {
     double x[kRim], y[kRim], nx[kRim], ny[kRim], c[kRim], s[kRim];
     double rho_max;  // the largest radius of curvature, about (the samples' times 1.25)
-    Rim(const egg_shape &S, const Frame &T) {
-        rho_max = 0.0;
-        const double h = kTwoPi / kRim, ch = std::cos(h), sh = std::sin(h);
-        double uc = 1.0, us = 0.0;
-        for (int k = 0; k < kRim; ++k) {
-            unit(S.a * uc, S.b * us, &c[k], &s[k]);
-            const CurvePoint p = curve_point(S, c[k], s[k]);
-            double mx, my;
-            unit(p.dy, -p.dx, &mx, &my);  // outward: the boundary runs counter-clockwise
+    const Frame *moved = nullptr;
+    explicit Rim(const egg_shape &S) {
+        static_assert(kRim == 8, "the samples below are the eight directions k pi / 4");
+        // the tips, in closed form: the curvature radius there is
+        // b^2 / (a (1 + K)) at the pointed one, b^2 / (a (1 - K)) at the blunt
+        const double r0 = S.b * S.b / S.a;
+        rho_max = 1.25 * r0 / (1.0 - S.K);
+        for (int k = 0; k < kRim; k += 4) {
+            x[k] = k == 0 ? S.a : -S.a;
+            c[k] = k == 0 ? 1.0 : -1.0;
+            y[k] = s[k] = 0.0;
+        }
+        // between them, (cos t, sin t) of the ellipse's support point along
+        // (cos u, sin u) is unit(a cos u, b sin u): at u = pi/4 it is unit(a, b)
+        double ca, sb;
+        unit(S.a, S.b, &ca, &sb);
+        const double cs[3] = {ca, 0.0, -ca}, es[3] = {1.0 + ca, 1.0, sb * sb / (1.0 + ca)};  // 1 + cos t, no cancellation
+        for (int k = 1; k < 4; ++k) {
+            const double ck = cs[k - 1];
+            const double sk = k == 2 ? 1.0 : sb;
+            const CurvePoint p = S.kind == EGG_KIND_EGG ? egg_curve_point(S, ck, sk, es[k - 1])
+                                                        : curve_point<false>(S, ck, sk);
+            nx[k] = p.dy;  // outward (the boundary runs counter-clockwise), made unit by normals()
+            ny[k] = -p.dx;
             rho_max = max2(rho_max, 1.25 * curvature_radius(p));
-            T.apply(p.x, p.y, &x[k], &y[k]);
-            nx[k] = T.r00 * mx + T.r01 * my;
-            ny[k] = T.r10 * mx + T.r11 * my;
-            const double t = uc * ch - us * sh;
-            us = us * ch + uc * sh;
-            uc = t;
+            const int m = kRim - k;  // the mirror image across the axis
+            x[k] = x[m] = p.x;
+            y[k] = p.y;
+            y[m] = -p.y;
+            c[k] = c[m] = ck;
+            s[k] = sk;
+            s[m] = -sk;
+        }
+    }
+    // the points into egg 2's frame (the normals follow in normals())
+    void move(const Frame &T) {
+        for (int k = 0; k < kRim; ++k) T.apply(x[k], y[k], &x[k], &y[k]);
+        moved = &T;
+    }
+    // the unit outward normals, made only for the rims whose directions are used
+    void normals() {
+        nx[0] = 1.0;
+        nx[4] = -1.0;
+        ny[0] = ny[4] = 0.0;
+        for (int k = 1; k < 4; ++k) {
+            unit(nx[k], ny[k], &nx[k], &ny[k]);
+            nx[kRim - k] = nx[k];
+            ny[kRim - k] = -ny[k];
+        }
+        if (!moved) return;
+        for (int k = 0; k < kRim; ++k) {
+            const double mx = nx[k], my = ny[k];
+            nx[k] = moved->r00 * mx + moved->r01 * my;
+            ny[k] = moved->r10 * mx + moved->r11 * my;
         }
     }
     // the sample least far along (dx, dy): this egg's approximate support
@@ -246,131 +300,263 @@ Minimum kink_descent(const Separation &sep, const Minimum &from, const Settings 
     return m;
 }
 
-MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set) {
-    Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
-    // Directions to start from: each boundary sample's normal, n for egg 1's
-    // (its support point is the sample), -n for egg 2's, with the other egg's
-    // support point approximated by its best sample.
-    const Frame I{1.0, 0.0, 0.0, 1.0, 0.0, 0.0};
-    const Rim r1(s1, T), r2(s2, I);
-    Sample samples[2 * kRim];
-    int n = 0;
-    auto add = [&](double nc, double ns, int k, int j) {
-        samples[n++] = Sample{nc, ns, nc * (r1.x[k] - r2.x[j]) + ns * (r1.y[k] - r2.y[j]), r1.c[k], r1.s[k], r2.c[j],
-                              r2.s[j]};
-    };
-    // (the directions turn counter-clockwise sample by sample: each support
-    // walk starts from the last one's answer)
-    for (int k = 0, j = 0; k < kRim; ++k) {
-        j = r2.lowest(r1.nx[k], r1.ny[k], j);
-        add(r1.nx[k], r1.ny[k], k, j);
+// s at the directions of one egg's sample normals ("own": n is its normal
+// when own is egg 1, the opposite when egg 2), own's support point exact,
+// the other's its sample lowest along the normal, found by a walk that
+// only moves forward as the normals turn counter-clockwise (rotating
+// calipers).  In angular order.
+struct Fan {
+    const Rim &own, &far;
+    bool own_is_1;
+    double g[kRim];
+    int j[kRim];  // far's sample at each direction
+    int best;     // the lowest
+    Fan(const Rim &own_, const Rim &far_, bool own_is_1_) : own(own_), far(far_), own_is_1(own_is_1_), best(0) {
+        for (int k = 0, at = far.lowest(own.nx[0], own.ny[0], 0); k < kRim; ++k) {
+            const double ux = own.nx[k], uy = own.ny[k];
+            double v = ux * far.x[at] + uy * far.y[at];
+            for (int moves = 0; moves < kRim; ++moves) {
+                const int next = (at + 1) & (kRim - 1);
+                const double w = ux * far.x[next] + uy * far.y[next];
+                if (!(w < v)) break;
+                v = w;
+                at = next;
+            }
+            j[k] = at;
+            g[k] = ux * own.x[k] + uy * own.y[k] - v;
+            if (g[k] < g[best]) best = k;
+        }
     }
-    for (int j = 0, k = 0; j < kRim; ++j) {
-        k = r1.lowest(r2.nx[j], r2.ny[j], k);
-        add(-r2.nx[j], -r2.ny[j], k, j);
+    double nc(int k) const { return own_is_1 ? own.nx[k] : -own.nx[k]; }
+    double ns(int k) const { return own_is_1 ? own.ny[k] : -own.ny[k]; }
+    double value(int k) const { return g[k]; }
+    // the start from direction k: own's support point exact, the other's
+    // where an ellipse of its radii has its support point along the
+    // direction (exact for an ellipse, near for an egg)
+    Sample sample(int k, const egg_shape &other, const Frame &T) const {
+        const double n1 = nc(k), n2 = ns(k);
+        double c, s;
+        if (own_is_1) {
+            unit(-other.a * n1, -other.b * n2, &c, &s);  // egg 2's support against n, in its frame
+            return Sample{n1, n2, g[k], own.c[k], own.s[k], c, s};
+        }
+        unit(other.a * (T.r00 * n1 + T.r10 * n2), other.b * (T.r01 * n1 + T.r11 * n2), &c, &s);  // egg 1's along n
+        return Sample{n1, n2, g[k], c, s, own.c[k], own.s[k]};
     }
+};
+
+// Both eggs' sample directions together, in angular order: each egg's run
+// already turns counter-clockwise; the two cyclic runs merged by a monotone
+// stand-in for the angle in [0, 2 pi), each support walk forward from the
+// last one's answer.  Returns the lowest.
+int merged_samples(const Rim &r1, const Rim &r2, Sample *out) {
+    auto angle_key = [](double nc, double ns) { return ns >= 0.0 ? 1.0 - nc : 3.0 + nc; };
+    double key1[kRim], key2[kRim];
+    int f1 = 0, f2 = 0;  // each run's first direction
+    for (int k = 0; k < kRim; ++k) {
+        key1[k] = angle_key(r1.nx[k], r1.ny[k]);
+        key2[k] = angle_key(-r2.nx[k], -r2.ny[k]);
+        if (key1[k] < key1[f1]) f1 = k;
+        if (key2[k] < key2[f2]) f2 = k;
+    }
+    // the supports along the first direction: egg 1's highest sample, egg 2's lowest
+    int k1 = f1, j2 = f2;
+    if (key1[f1] <= key2[f2])
+        j2 = r2.lowest(r1.nx[f1], r1.ny[f1], f2);
+    else
+        k1 = r1.lowest(r2.nx[f2], r2.ny[f2], f1);
     int best = 0;
-    for (int k = 1; k < n; ++k)
-        if (samples[k].g < samples[best].g) best = k;
-    MtdResult r{};
+    for (int i = 0, a = 0, b = 0; i < 2 * kRim; ++i) {
+        const int ka = (f1 + a) % kRim, kb = (f2 + b) % kRim;
+        double nc, ns;
+        if (b == kRim || (a < kRim && key1[ka] <= key2[kb])) {
+            nc = r1.nx[ka];
+            ns = r1.ny[ka];
+            k1 = ka;
+            for (int moves = 0; moves < kRim; ++moves) {
+                const int next = (j2 + 1) % kRim;
+                if (!(nc * r2.x[next] + ns * r2.y[next] < nc * r2.x[j2] + ns * r2.y[j2])) break;
+                j2 = next;
+            }
+            ++a;
+        } else {
+            nc = -r2.nx[kb];
+            ns = -r2.ny[kb];
+            j2 = kb;
+            for (int moves = 0; moves < kRim; ++moves) {
+                const int next = (k1 + 1) % kRim;
+                if (!(nc * r1.x[next] + ns * r1.y[next] > nc * r1.x[k1] + ns * r1.y[k1])) break;
+                k1 = next;
+            }
+            ++b;
+        }
+        out[i] = Sample{nc, ns, nc * (r1.x[k1] - r2.x[j2]) + ns * (r1.y[k1] - r2.y[j2]), r1.c[k1], r1.s[k1],
+                        r2.c[j2], r2.s[j2]};
+        if (out[i].g < out[best].g) best = i;
+    }
+    return best;
+}
+
+// The samples' local minima (cyclic, angular order): `near`, the one
+// nearest the direction (nc, ns) of the minimum found, and the others, the
+// lowest first; gap2 bounds the square of the largest gap between
+// neighbouring directions; `below`, the samples below the depth found.
+struct Valleys {
+    int near, count;
+    int others[2 * kRim];
+    double gap2;
+    unsigned below;  // the samples below `depth`
+};
+// (the samples of merged_samples, seen as a Fan is)
+struct SampleList {
+    const Sample *m;
+    double nc(int k) const { return m[k].nc; }
+    double ns(int k) const { return m[k].ns; }
+    double value(int k) const { return m[k].g; }
+};
+template <int n, class Samples>
+Valleys sampled_valleys(const Samples &m, double nc, double ns, double depth) {
+    static_assert((n & (n - 1)) == 0, "n a power of 2: the indices wrap by a mask");
+    Valleys v{-1, 0, {}, 0.0, 0u};
+    double min_cos = 1.0;
+    for (int i = 0; i < n; ++i) {
+        const int prev = (i - 1) & (n - 1), next = (i + 1) & (n - 1);
+        min_cos = min2(min_cos, m.nc(i) * m.nc(next) + m.ns(i) * m.ns(next));
+        v.below |= static_cast<unsigned>(m.value(i) < depth) << i;
+        if (m.value(i) > m.value(prev) || m.value(i) > m.value(next)) continue;
+        int k = i;
+        if (v.near < 0 || m.nc(k) * nc + m.ns(k) * ns > m.nc(v.near) * nc + m.ns(v.near) * ns) std::swap(k, v.near);
+        if (k < 0) continue;
+        int at = v.count++;  // insertion by value
+        for (; at > 0 && m.value(v.others[at - 1]) > m.value(k); --at) v.others[at] = v.others[at - 1];
+        v.others[at] = k;
+    }
+    v.gap2 = 4.9348022005446793 * (1.0 - min_cos);  // (pi^2 / 2)(1 - cos gap) >= gap^2
+    return v;
+}
+
+// Below this depth (of the smallest half-axis) a pair is light: one egg's
+// directions find its valley and show that no other is lower.
+constexpr double kLightDepth = 0.2;
+
+// The nested search from a sample, where the joint one gave up (after
+// `joint`'s evaluations): Newton on phi, each support point by its own
+// Newton search; where that does not converge, bisection on the sign of s'.
+EGG_COLD MtdResult nested_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Sample &m,
+                              const Settings &set, const MtdResult &joint) {
+    Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
+    sep.w1.c = m.c1;
+    sep.w1.s = m.sn1;
+    sep.w2.c = m.c2;
+    sep.w2.s = m.sn2;
+    const PotentialAlong e = sep(m.nc, m.ns);
+    Minimum mm = newton_minimize(sep, e, m.nc, m.ns, set.tol, set.max_iter, Goal::kMinimum);
+    if (!mm.converged) mm = kink_descent(sep, mm, set);
+    sep.supports(mm.c, mm.s);  // (the points where it stopped, to the search's tolerance)
+    const double depth = mm.c * (sep.P1x - sep.P2x) + mm.s * (sep.P1y - sep.P2y);
+    return MtdResult{mm.c, mm.s, depth, sep.P1x, sep.P1y, sep.P2x, sep.P2y,
+                     joint.evaluations + sep.evaluations + mm.evaluations, mm.converged && sep.converged};
+}
+
+MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set) {
+    Rim r1(s1), r2(s2);
+    r1.move(T);
+    MtdResult r{};  // the lowest minimum found
     r.depth = HUGE_VAL;
+    int evaluations = 0;
     auto descend = [&](const Sample &m) {
         MtdResult j{};
-        if (joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, &j)) {
-            sep.evaluations += j.evaluations;
-            if (j.depth < r.depth) r = j;
-            return;
-        }
-        sep.evaluations += j.evaluations;
-        sep.w1.c = m.c1;
-        sep.w1.s = m.sn1;
-        sep.w2.c = m.c2;
-        sep.w2.s = m.sn2;
-        const PotentialAlong e = sep(m.nc, m.ns);
-        Minimum mm = newton_minimize(sep, e, m.nc, m.ns, set.tol, set.max_iter, Goal::kMinimum);
-        if (!mm.converged) mm = kink_descent(sep, mm, set);
-        sep.supports(mm.c, mm.s);  // (the points where it stopped, to the search's tolerance)
-        const double depth = mm.c * (sep.P1x - sep.P2x) + mm.s * (sep.P1y - sep.P2y);
-        sep.evaluations += mm.evaluations;
-        if (depth < r.depth) {
-            r = MtdResult{mm.c, mm.s, depth, sep.P1x, sep.P1y, sep.P2x, sep.P2y, 0, mm.converged};
-        } else if (!mm.converged) {
+        if (!joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, &j)) j = nested_mtd(s1, s2, T, m, set, j);
+        evaluations += j.evaluations;
+        if (j.depth < r.depth)
+            r = j;
+        else if (!j.converged)
             r.converged = false;
-        }
     };
-    descend(samples[best]);
-    // Another valley: the samples in angular order; among their local
-    // minima other than the one nearest the minimum found, the lowest is
-    // searched from too, unless it lies above that minimum by more than a
-    // valley's bottom can lie below a sample: half the largest curvature of s
-    // (rho1 + rho2 at most) times the square of the largest gap between
-    // sampled directions.  (A sample's s is never above the true one: its
-    // support points are boundary points, not the farthest ones.)
-    // (each egg's samples already turn counter-clockwise: two cyclic runs
-    // to merge, by a monotone stand-in for the angle in [0, 2 pi))
-    int order[2 * kRim];
-    double key[2 * kRim];
-    int first[2] = {0, kRim};
-    for (int k = 0; k < n; ++k) {
-        key[k] = samples[k].ns >= 0.0 ? 1.0 - samples[k].nc : 3.0 + samples[k].nc;
-        if (key[k] < key[first[k / kRim]]) first[k / kRim] = k;
-    }
-    for (int i = 0, a = 0, b = 0; i < n; ++i) {
-        const int ka = (first[0] + a) % kRim, kb = kRim + (first[1] - kRim + b) % kRim;
-        const bool take_a = b == kRim || (a < kRim && key[ka] <= key[kb]);
-        order[i] = take_a ? ka : kb;
-        a += take_a;
-        b += !take_a;
-    }
-    double gap2 = 0.0;  // the largest gap between neighbours, squared (an upper bound)
-    int near = -1, other = -1;
-    for (int i = 0; i < n; ++i) {
-        const Sample &m = samples[order[i]], &prev = samples[order[(i + n - 1) % n]],
-                     &next = samples[order[(i + 1) % n]];
-        gap2 = max2(gap2, 4.9348022005446793 * (1.0 - (m.nc * next.nc + m.ns * next.ns)));  // (pi^2 / 2)(1 - cos)
-        if (m.g > prev.g || m.g > next.g) continue;
-        const int k = order[i];
-        if (near < 0 || m.nc * r.nc + m.ns * r.ns > samples[near].nc * r.nc + samples[near].ns * r.ns) {
-            if (near >= 0 && (other < 0 || samples[near].g < samples[other].g)) other = near;
-            near = k;
-        } else if (other < 0 || m.g < samples[other].g) {
-            other = k;
+    auto finish = [&]() {
+        r.evaluations = evaluations;
+        return r;
+    };
+    // Another valley is searched from a sampled one unless that lies above
+    // the minimum found by more than a valley's bottom can lie below a
+    // sample: half the largest curvature of s (rho1 + rho2 at most) times
+    // the square of the largest gap between sampled directions.  (A sample's
+    // s is never above the true one: its support points are boundary
+    // points, not the farthest ones.)
+    auto may_hide = [&](double g, double gap2) { return g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2; };
+    const bool flat = max2(s1.K, s2.K) > 0.9;
+    const bool from1 = r1.rho_max >= r2.rho_max;
+    Sample start{};
+    if (!flat) {
+        // First one egg's 8 directions: the one with the larger curvature
+        // radius, so that the other's samples approximate its support the
+        // better.
+        (from1 ? r1 : r2).normals();
+        const Fan fan = from1 ? Fan(r1, r2, true) : Fan(r2, r1, false);
+        const egg_shape &other = from1 ? s2 : s1;
+        start = fan.sample(fan.best, other, T);
+        descend(start);
+        if (!(r.depth > 0.0)) return finish();  // a separating direction: apart, whatever the other valleys
+        const double size = min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
+        if (r.depth < kLightDepth * size) {
+            const Valleys v = sampled_valleys<kRim>(fan, r.nc, r.ns, r.depth);
+            if (v.count > 0 && may_hide(fan.g[v.others[0]], v.gap2)) descend(fan.sample(v.others[0], other, T));
+            // and each sample below the minimum found: another valley may be lower
+            const unsigned below = v.below & ~(1u << fan.best);
+            for (int k = 0; below != 0u && k < kRim; ++k)
+                if ((below >> k & 1u) && fan.g[k] < r.depth) descend(fan.sample(k, other, T));
+            return finish();
         }
     }
-    if (max2(s1.K, s2.K) > 0.9) {
-        // A flat face: the rim's samples (their normals bunch at the face's
-        // corners) can miss the valley of the minimum.  s and s' exactly, at
-        // 16 evenly spaced directions; each valley between two of them (s'
-        // turning from negative to positive) searched from its lower side.
-        constexpr int kEven = 16;
-        Sample even[kEven];
-        double slope[kEven];
-        for (int i = 0, k = 0, j = 0; i < kEven; ++i) {
-            const double nc = std::cos(kTwoPi * i / kEven), ns = std::sin(kTwoPi * i / kEven);
-            k = r1.lowest(-nc, -ns, k);
-            j = r2.lowest(nc, ns, j);
-            sep.w1.c = r1.c[k];
-            sep.w1.s = r1.s[k];
-            sep.w2.c = r2.c[j];
-            sep.w2.s = r2.s[j];
-            const PotentialAlong e = sep(nc, ns);
-            even[i] = Sample{nc, ns, e.g, sep.w1.c, sep.w1.s, sep.w2.c, sep.w2.s};
-            slope[i] = e.g1;
-        }
-        for (int i = 0; i < kEven; ++i) {
-            const int next = (i + 1) % kEven;
-            if (slope[i] < 0.0 && slope[next] > 0.0) descend(even[i].g <= even[next].g ? even[i] : even[next]);
-        }
-        // and the V itself: the face's normal as the direction (n from egg 1
-        // to egg 2, in egg 2's frame), the support point at the face's middle
-        if (s1.K > 0.9) descend(Sample{-T.r00, -T.r10, 0.0, -1.0, 0.0, samples[best].c2, samples[best].sn2});
-        if (s2.K > 0.9) descend(Sample{1.0, 0.0, 0.0, samples[best].c1, samples[best].sn1, -1.0, 0.0});
-    } else if (other >= 0 && samples[other].g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2) {
-        descend(samples[other]);
+    // both eggs' directions, 16 in all
+    if (flat || from1) r2.normals();
+    if (flat || !from1) r1.normals();
+    Sample samples[2 * kRim];
+    const int best = merged_samples(r1, r2, samples);
+    if (flat) {
+        start = samples[best];
+        descend(start);
+    } else {
+        // every sampled valley that may hide a lower minimum, the lowest first
+        const Valleys v = sampled_valleys<2 * kRim>(SampleList{samples}, r.nc, r.ns, r.depth);
+        // (the nearest too: it may lie in another valley; not the start again)
+        const bool again = v.near >= 0 && samples[v.near].nc == start.nc && samples[v.near].ns == start.ns;
+        if (v.near >= 0 && !again && may_hide(samples[v.near].g, v.gap2)) descend(samples[v.near]);
+        for (int i = 0; i < v.count; ++i)
+            if (may_hide(samples[v.others[i]].g, v.gap2)) descend(samples[v.others[i]]);
     }
-    r.evaluations = sep.evaluations;
+    // Deep pairs and flat faces: the rim's samples can miss the valley of
+    // the minimum (several valleys of nearly one height; a flat face's
+    // normals bunch at its corners).  s and s' exactly, at 16 evenly spaced
+    // directions; each valley between two of them (s' turning from negative
+    // to positive) searched from its lower side.
+    constexpr int kEven = 32;
+    Sample even[kEven];
+    double slope[kEven];
+    Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
+    for (int i = 0, k = 0, j = 0; i < kEven; ++i) {
+        const double nc = std::cos(kTwoPi * i / kEven), ns = std::sin(kTwoPi * i / kEven);
+        k = r1.lowest(-nc, -ns, k);
+        j = r2.lowest(nc, ns, j);
+        sep.w1.c = r1.c[k];
+        sep.w1.s = r1.s[k];
+        sep.w2.c = r2.c[j];
+        sep.w2.s = r2.s[j];
+        const PotentialAlong e = sep(nc, ns);
+        even[i] = Sample{nc, ns, e.g, sep.w1.c, sep.w1.s, sep.w2.c, sep.w2.s};
+        slope[i] = e.g1;
+    }
+    for (int i = 0; i < kEven; ++i) {
+        const int next = (i + 1) % kEven;
+        if (slope[i] < 0.0 && slope[next] > 0.0) descend(even[i].g <= even[next].g ? even[i] : even[next]);
+    }
+    // and the V itself: the face's normal as the direction (n from egg 1
+    // to egg 2, in egg 2's frame), the support point at the face's middle
+    if (s1.K > 0.9) descend(Sample{-T.r00, -T.r10, 0.0, -1.0, 0.0, start.c2, start.sn2});
+    if (s2.K > 0.9) descend(Sample{1.0, 0.0, 0.0, start.c1, start.sn1, -1.0, 0.0});
+    evaluations += sep.evaluations;
     r.converged = r.converged && sep.converged;
-    return r;
+    return finish();
 }
 
 // ---- the GSL path: a global grid in phi, each support point by GSL too ----

@@ -172,6 +172,42 @@ static void test_flat_faces(void **state) {
     assert_true(w.opposite <= 1.0);
 }
 
+/* Deep pairs, where s has several valleys of nearly one height: pushed 0.2
+   to 1.5 of the smaller b past first touch, or anywhere from first touch to
+   shared mass centres (one egg mostly inside the other), a/b to 10, K to
+   0.99, against the reference's 512-point global grid.  (Before, 3 of these
+   pairs ended silently in a higher valley, up to 1.4e4 times the bound.) */
+static void test_deep_pairs(void **state) {
+    test_rng r = {808};
+    const pair_space sp = {0.0, 0.99, 10.0, 1.0, 0.0};
+    worst w = {0, 0, 0, 0, 0};
+    int i;
+    (void)state;
+    for (i = 0; i < 1100; ++i) {
+        const double phi = rng_range(&r, 0.0, 6.283185307179586);
+        double a1, b1, K1, a2, b2, K2, d, in;
+        egg_shape s1, s2;
+        egg_pose q1 = {0.0, 0.0, 0.0}, q2 = {0.0, 0.0, 0.0};
+        random_shape(&r, &sp, &a1, &b1, &K1);
+        random_shape(&r, &sp, &a2, &b2, &K2);
+        assert_int_equal(egg_shape_init(&s1, a1, b1, K1), EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, a2, b2, K2), EGG_OK);
+        q1.theta = rng_range(&r, -3.2, 3.2);
+        q2.theta = rng_range(&r, -3.2, 3.2);
+        d = contact_distance(&s1, &q1, &s2, q2, cos(phi), sin(phi));
+        in = i % 2 ? fmin(b1, b2) * rng_range(&r, 0.2, 1.5) : d * rng_range(&r, 0.0, 1.0);
+        q2.x = (d - in) * cos(phi);
+        q2.y = (d - in) * sin(phi);
+        check_pair(&s1, &q1, &s2, &q2, &w);
+    }
+    print_message("deep pairs, %d: depth error %.3g of 1e-9 min(b) + 1e-6 depth, normal %.3g of 1e-6 rad, points %.3g "
+                  "of 1e-8 size\n", w.n, w.depth, w.normal, w.points);
+    assert_true(w.depth <= 1.0);
+    assert_true(w.normal <= 1.0);
+    assert_true(w.points <= 1.0);
+    assert_true(w.opposite <= 1.0);
+}
+
 /* Moving egg 2 along the normal by the depth (and a hair) separates the
    pair; by a little less it still touches.  Swapping the eggs gives the same
    depth and the opposite normal; a rigid motion of both, the same depth. */
@@ -370,6 +406,7 @@ int main(void) {
         cmocka_unit_test(test_unconverged_but_apart),
         cmocka_unit_test(test_shape_grid),
         cmocka_unit_test(test_flat_faces),
+        cmocka_unit_test(test_deep_pairs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
