@@ -2,28 +2,7 @@
 // metrics and extents it uses are in metrics.cpp).
 #include "geometry.hpp"
 
-#include <cstdint>
-#include <cstring>
-
 namespace egg {
-namespace {
-
-std::uint64_t bits(double x) {
-    std::uint64_t u;
-    std::memcpy(&u, &x, sizeof u);
-    return u;
-}
-
-}  // namespace
-
-unsigned int shape_fingerprint(const egg_shape &sh) {
-    // The inputs and the two fields the pre-check and poses rest on, mixed by
-    // independent multiplications (cheap on every query), folded to 32 bits.
-    const std::uint64_t h = bits(sh.a) * 0x9e3779b97f4a7c15ull ^ bits(sh.b) * 0xc2b2ae3d27d4eb4full ^
-                            bits(sh.K) * 0x165667b19e3779f9ull ^ bits(sh.xc) * 0xd6e8feb86659fd93ull ^
-                            bits(sh.rcheck) * 0xff51afd7ed558ccdull ^ static_cast<std::uint64_t>(sh.kind);
-    return static_cast<unsigned int>(h >> 32) ^ static_cast<unsigned int>(h) ^ 0x2545f491u;
-}
 
 int fill_shape(egg_shape *sh, double a, double b, double K) {
     // !(x >= lo) also catches NaN.

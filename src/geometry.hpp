@@ -7,6 +7,8 @@
 #include "lanes.hpp"  // (before the templated formulas: the vector overloads)
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace egg {
 
@@ -107,7 +109,20 @@ inline double potential(const egg_shape &sh, double x, double y) {
 
 // Fingerprint of the fields egg_shape_init sets; a shape whose check does not
 // match was not made (or was changed after being made) by egg_shape_init.
-unsigned int shape_fingerprint(const egg_shape &sh);
+// The inputs and the two fields the pre-check and poses rest on, mixed by
+// independent multiplications (cheap on every query: inline), folded to 32
+// bits.
+inline std::uint64_t bits_of(double x) {
+    std::uint64_t u;
+    std::memcpy(&u, &x, sizeof u);
+    return u;
+}
+inline unsigned int shape_fingerprint(const egg_shape &sh) {
+    const std::uint64_t h = bits_of(sh.a) * 0x9e3779b97f4a7c15ull ^ bits_of(sh.b) * 0xc2b2ae3d27d4eb4full ^
+                            bits_of(sh.K) * 0x165667b19e3779f9ull ^ bits_of(sh.xc) * 0xd6e8feb86659fd93ull ^
+                            bits_of(sh.rcheck) * 0xff51afd7ed558ccdull ^ static_cast<std::uint64_t>(sh.kind);
+    return static_cast<unsigned int>(h >> 32) ^ static_cast<unsigned int>(h) ^ 0x2545f491u;
+}
 
 inline bool shape_valid(const egg_shape *sh) {
     return sh != nullptr && sh->check == shape_fingerprint(*sh);

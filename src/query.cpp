@@ -303,11 +303,11 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
 
 
 template <bool Egg1, bool Egg2>
-GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set) {
+GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set,
+                   int samples) {
     const Frame T21 = T12.inverse();
     const AlongBoundary<Egg1, Egg2> along1{CurveMap(s1, s2, T12)};
     const AlongBoundary<Egg2, Egg1> along2{CurveMap(s2, s1, T21)};
-    const int samples = start_samples(s1, s2);
     // Starts (query.hpp): with a hint point, the boundary point it projects
     // to, then the point whose (ellipse) normal is along u; without, that
     // point, then the point in direction u.
@@ -353,11 +353,14 @@ GpResult circles_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12) 
 }
 
 GpResult newton_dispatch(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level,
-                         const Settings &set) {
+                         const Settings &set, int samples) {
     const bool e1 = s1.kind == EGG_KIND_EGG, e2 = s2.kind == EGG_KIND_EGG;
     if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) return circles_gp(s1, s2, T12);
-    if (e1) return e2 ? newton_gp<true, true>(s1, s2, T12, level, set) : newton_gp<true, false>(s1, s2, T12, level, set);
-    return e2 ? newton_gp<false, true>(s1, s2, T12, level, set) : newton_gp<false, false>(s1, s2, T12, level, set);
+    if (e1)
+        return e2 ? newton_gp<true, true>(s1, s2, T12, level, set, samples)
+                  : newton_gp<true, false>(s1, s2, T12, level, set, samples);
+    return e2 ? newton_gp<false, true>(s1, s2, T12, level, set, samples)
+              : newton_gp<false, false>(s1, s2, T12, level, set, samples);
 }
 
 // ---- the GSL path: its own chain rule, t-parametrised, global grid ----
@@ -416,7 +419,8 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
 // Either solver, on a given frame.
 GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T, Level level, const Settings &set,
                int solver) {
-    return solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T, level, set) : newton_dispatch(s1, s2, T, level, set);
+    return solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T, level, set)
+                                    : newton_dispatch(s1, s2, T, level, set, start_samples(s1, s2));
 }
 
 // The normal (in egg 2's frame, from 1 to 2) when P1 - P2 is below h_small,
@@ -500,8 +504,11 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     // the boundary parameter can resolve along them, and a blunt face flat to
     // 1 - K below 1e-9 leaves the potential near it rounding noise: their
     // searches can report anything, so the boxes (exact) settle what they
-    // can first, as in the batch.  (Milder shapes skip the test: a compare.)
-    if ((max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK) && boxes_apart(s1, s2, T12))
+    // can first, as in the batch.  (Such shapes are sampled, as elongated
+    // and K > 0.9 eggs are: for the others, one compare.)
+    const int samples = start_samples(s1, s2);
+    if (samples != 0 && (max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK) &&
+        boxes_apart(s1, s2, T12))
         return EGG_OK;
 
     // (for kTouching the containment test covers the same set)
@@ -519,7 +526,7 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     }
 
     const GpResult r = set.solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T12, level, set)
-                                                    : newton_dispatch(s1, s2, T12, level, set);
+                                                    : newton_dispatch(s1, s2, T12, level, set, samples);
     int status = r.converged ? EGG_OK : EGG_ENOCONV;
     int evaluations = r.evaluations;
     if (set.solver == EGG_SOLVER_CHECKED) {

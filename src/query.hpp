@@ -91,7 +91,7 @@ struct GpResult {
 inline int start_samples(const egg_shape &A, const egg_shape &B) {
     const double r = min2(max2(A.aspect, B.aspect), 64.0);  // (beyond a/b = 64: 512 starts, no more)
     const int n = r <= 3.0 ? 0 : 8 * static_cast<int>(std::ceil(r));
-    return std::fmax(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
+    return max2(A.K, B.K) > 0.9 && n < 32 ? 32 : n;
 }
 
 // How near a point of sh's frame is to the egg, for the test of deep pairs:
