@@ -329,7 +329,13 @@ struct Fan {
     }
     double nc(int k) const { return own_is_1 ? own.nx[k] : -own.nx[k]; }
     double ns(int k) const { return own_is_1 ? own.ny[k] : -own.ny[k]; }
-    double value(int k) const { return g[k]; }
+    // for sampled_valleys, which takes the directions up to one sign: own's normals
+    struct Normals {
+        const Fan &f;
+        double nc(int k) const { return f.own.nx[k]; }
+        double ns(int k) const { return f.own.ny[k]; }
+        double value(int k) const { return f.g[k]; }
+    };
     // the start from direction k: own's support point exact, the other's
     // where an ellipse of its radii has its support point along the
     // direction (exact for an ellipse, near for an egg)
@@ -401,6 +407,7 @@ int merged_samples(const Rim &r1, const Rim &r2, Sample *out) {
 // nearest the direction (nc, ns) of the minimum found, and the others, the
 // lowest first; gap2 bounds the square of the largest gap between
 // neighbouring directions; `below`, the samples below the depth found.
+// (Only dot products of directions enter: all may be given turned by pi.)
 struct Valleys {
     int near, count;
     int others[2 * kRim];
@@ -417,7 +424,10 @@ struct SampleList {
 template <int n, class Samples>
 Valleys sampled_valleys(const Samples &m, double nc, double ns, double depth) {
     static_assert((n & (n - 1)) == 0, "n a power of 2: the indices wrap by a mask");
-    Valleys v{-1, 0, {}, 0.0, 0u};
+    Valleys v;  // (others[] is written up to count)
+    v.near = -1;
+    v.count = 0;
+    v.below = 0u;
     double min_cos = 1.0;
     for (int i = 0; i < n; ++i) {
         const int prev = (i - 1) & (n - 1), next = (i + 1) & (n - 1);
@@ -465,7 +475,8 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
     r.depth = HUGE_VAL;
     int evaluations = 0;
     auto descend = [&](const Sample &m) {
-        MtdResult j{};
+        MtdResult j;  // (joint_mtd sets every field when it converges; nested_mtd when not)
+        j.evaluations = 0;
         if (!joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, &j)) j = nested_mtd(s1, s2, T, m, set, j);
         evaluations += j.evaluations;
         if (j.depth < r.depth)
@@ -499,7 +510,8 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
         if (!(r.depth > 0.0)) return finish();  // a separating direction: apart, whatever the other valleys
         const double size = min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
         if (r.depth < kLightDepth * size) {
-            const Valleys v = sampled_valleys<kRim>(fan, r.nc, r.ns, r.depth);
+            const double sign = from1 ? 1.0 : -1.0;  // (the fan's directions are sign times own's normals)
+            const Valleys v = sampled_valleys<kRim>(Fan::Normals{fan}, sign * r.nc, sign * r.ns, r.depth);
             if (v.count > 0 && may_hide(fan.g[v.others[0]], v.gap2)) descend(fan.sample(v.others[0], other, T));
             // and each sample below the minimum found: another valley may be lower
             const unsigned below = v.below & ~(1u << fan.best);
