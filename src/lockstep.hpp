@@ -52,8 +52,12 @@ struct LaneSearch {
         M.KA = KA[v]; M.qA = qA[v]; M.KB = KB[v];
         return M;
     }
-    // the lane's result is not the one-at-a-time search's: repeat it
-    bool fallback(int l) const { return at(state, l) == kMaxIter || on_ghost_line(at(KB, l), at(X, l)); }
+    // the lane's result is not the one-at-a-time search's: repeat it (a last
+    // step beyond kQuadratic: newton_minimize evaluates its value)
+    bool fallback(int l) const {
+        return at(state, l) == kMaxIter || on_ghost_line(at(KB, l), at(X, l)) ||
+               (at(state, l) == kLastStep && std::fabs(at(d, l)) >= kQuadratic);
+    }
 };
 
 // From the point e at (c, s) (a start, or a step just taken), what

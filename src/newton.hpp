@@ -101,8 +101,16 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
         double d = newton_step(e, radius);
         if (std::fabs(d) < tol) {
             // converged: take the last step; the point where it lands
-            // exactly, the value by Taylor, no derivatives
+            // exactly, the value by Taylor, no derivatives -- where the
+            // quadratic model is trusted.  A longer last step (a tol above
+            // kQuadratic) gets the value evaluated there: the model can
+            // predict anything over it (tol = 0.1 along an egg of a/b = 1e5
+            // made a false contact).
             rotate(&c, &s, d);
+            if (std::fabs(d) >= kQuadratic) {
+                const PotentialAlong t = obj(c, s);
+                return Minimum{c, s, t.g, t.X, t.Y, m.evaluations + 1, true};
+            }
             m = Minimum{c, s, value_after(e, d), 0.0, 0.0, m.evaluations, true};
             obj.point(c, s, &m.X, &m.Y);
             m.g = max2(m.g, obj.floor(m.X));

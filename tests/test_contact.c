@@ -487,6 +487,37 @@ static void test_flat_face_thinner_than_rounding(void **state) {
     }
 }
 
+/* The fuzzer's pair: an egg of a/b = 1.2e5 by a small one that the boxes
+   prove apart, at tol 1.6 (taken as 0.1).  The last Newton step, 0.1 rad
+   along the needle, was taken with the Taylor value, which predicted an
+   overlap (a false contact of overlap 6.6); a last step beyond the
+   quadratic model's range now gets its value evaluated, and the batch's
+   lanes repeat such a search one at a time. */
+static void test_loose_tolerance(void **state) {
+    egg_shape s[2];
+    const egg_pose q[2] = {{0.0, 0.0, 37355.519999999997}, {2.79, 4.6672644257041788e-62, 4.6672616431319304e-62}};
+    const int shape_of[2] = {0, 1};
+    const egg_pair pr = {0, 1};
+    egg_options o;
+    egg_contact c, bc[1];
+    int t = -1, nc = -1, level;
+    (void)state;
+    egg_options_default(&o);
+    o.tol = 1.6;
+    o.max_iter = 128;
+    assert_int_equal(egg_shape_init(&s[0], 33177.599999999999, 0.27629878025428356, 0.005), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 2.5, 0.18, 0.54), EGG_OK);
+    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], &o, &c), EGG_OK);
+    assert_int_equal(c.touching, 0);
+    assert_int_equal(egg_touching(&s[0], &q[0], &s[1], &q[1], &o, &t), EGG_OK);
+    assert_int_equal(t, 0);
+    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, &o, 1, NULL, bc, 1, &nc, NULL),
+                         EGG_OK);
+        assert_int_equal(nc, 0);
+    }
+}
+
 /* A tolerance of 1 rad or more would end every search at its start, with
    the value extrapolated over a whole radian (the fuzzer's tol = 3.4e184
    made a false contact): tolerances above 0.1 rad act as 0.1, to the bit. */
@@ -620,6 +651,7 @@ int main(void) {
         cmocka_unit_test(test_needle_thinner_than_rounding),
         cmocka_unit_test(test_crossed_needles),
         cmocka_unit_test(test_flat_face_thinner_than_rounding),
+        cmocka_unit_test(test_loose_tolerance),
         cmocka_unit_test(test_huge_tolerance),
         cmocka_unit_test(test_coincident_circles),
     };
