@@ -506,7 +506,8 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     // searches can report anything, so the boxes (exact) settle what they
     // can first, as in the batch.  (Such shapes are sampled, as elongated
     // and K > 0.9 eggs are: for the others, one compare.)
-    const int samples = start_samples(s1, s2);
+    const bool circles = s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
+    const int samples = circles ? 0 : start_samples(s1, s2);
     if (samples != 0 && (max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK) &&
         boxes_apart(s1, s2, T12))
         return EGG_OK;

@@ -151,8 +151,8 @@ inline TwoStarts facing_starts(const egg_shape &A, double ux, double uy) {
 // from h's x and y (exact on the boundary, sound on the flat blunt face).
 // The second start is then the first facing one.
 inline TwoStarts hint_starts(const egg_shape &A, double hx, double hy, double ux, double uy) {
-    const double L = A.kind == EGG_KIND_EGG ? max2(1.0 + A.K_over_a * hx, 0.0) : 1.0;
-    return TwoStarts{A.b * hx, A.a * hy * std::sqrt(L), A.a * ux, A.b * uy};
+    const double r = A.kind == EGG_KIND_EGG ? std::sqrt(max2(1.0 + A.K_over_a * hx, 0.0)) : 1.0;
+    return TwoStarts{A.b * hx, A.a * hy * r, A.a * ux, A.b * uy};
 }
 
 // Egg 1's boundary enters egg 2 (f2(P1) = m1g < 0) but P2 is not inside egg
