@@ -448,8 +448,9 @@ EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, con
     *nx = cx;
     *ny = cy;
     if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) {
-        *nx = d.p1x - d.p2x;
-        *ny = d.p1y - d.p2y;
+        // (scaled first: a difference of points 1e-185 apart, beside a
+        // needle 1e30 long, squares to a subnormal and unit() would lose it)
+        unit_scaled(d.p1x - d.p2x, d.p1y - d.p2y, nx, ny);
     }
 }
 

@@ -276,28 +276,45 @@ static long double ref_sep(const ref_egg *e1, const ref_egg *e2, long double phi
            ny * (e2->y - e1->y);
 }
 
-long double ref_mtd(const ref_egg *e1, const ref_egg *e2, long double n[2], long double p1[2], long double p2[2]) {
-    const int grid = 512;
-    const long double h = 2.0L * REF_PI / grid, g = 0.38196601125010515180L;
-    long double best = INFINITY, pb = 0, lo, hi, a1, a2, v1, v2, q1[2], q2[2], s;
+/* Golden section on s over [lo, hi]; the middle of the final bracket. */
+static long double ref_sep_golden(const ref_egg *e1, const ref_egg *e2, long double lo, long double hi) {
+    const long double g = 0.38196601125010515180L;
+    long double a1 = lo + g * (hi - lo), a2 = hi - g * (hi - lo), q1[2], q2[2];
+    long double v1 = ref_sep(e1, e2, a1, q1, q2), v2 = ref_sep(e1, e2, a2, q1, q2);
     int i;
-    for (i = 0; i < grid; ++i) {
-        long double v = ref_sep(e1, e2, i * h, q1, q2);
-        if (v < best) { best = v; pb = i * h; }
-    }
-    lo = pb - h;
-    hi = pb + h;
-    a1 = lo + g * (hi - lo);
-    a2 = hi - g * (hi - lo);
-    v1 = ref_sep(e1, e2, a1, q1, q2);
-    v2 = ref_sep(e1, e2, a2, q1, q2);
     for (i = 0; i < 90; ++i) {
         if (v1 < v2) { hi = a2; a2 = a1; v2 = v1; a1 = lo + g * (hi - lo); v1 = ref_sep(e1, e2, a1, q1, q2); }
         else { lo = a1; a1 = a2; v1 = v2; a2 = hi - g * (hi - lo); v2 = ref_sep(e1, e2, a2, q1, q2); }
     }
-    s = ref_sep(e1, e2, 0.5L * (lo + hi), q1, q2);
-    n[0] = cosl(0.5L * (lo + hi));
-    n[1] = sinl(0.5L * (lo + hi));
+    return 0.5L * (lo + hi);
+}
+
+/* The global minimum of s: a 512-point grid, then a golden section in the
+   cells of its three lowest local minima (two valleys of nearly one height,
+   as deep pairs have, can put the grid's best sample in the higher one). */
+long double ref_mtd(const ref_egg *e1, const ref_egg *e2, long double n[2], long double p1[2], long double p2[2]) {
+    enum { grid = 512, kept = 3 };
+    const long double h = 2.0L * REF_PI / grid;
+    long double v[grid], cand[kept], best = INFINITY, phi = 0, q1[2], q2[2], s;
+    int i, k, m = 0, at[kept];
+    for (i = 0; i < grid; ++i) v[i] = ref_sep(e1, e2, i * h, q1, q2);
+    for (i = 0; i < grid; ++i) {
+        const long double w = v[i];
+        if (w > v[(i + grid - 1) % grid] || w > v[(i + 1) % grid]) continue;
+        if (m < kept) k = m++;
+        else if (w < v[at[kept - 1]]) k = kept - 1;
+        else continue;
+        for (; k > 0 && v[at[k - 1]] > w; --k) at[k] = at[k - 1];
+        at[k] = i;
+    }
+    for (k = 0; k < m; ++k) {
+        cand[k] = ref_sep_golden(e1, e2, at[k] * h - h, at[k] * h + h);
+        s = ref_sep(e1, e2, cand[k], q1, q2);
+        if (s < best) { best = s; phi = cand[k]; }
+    }
+    s = ref_sep(e1, e2, phi, q1, q2);
+    n[0] = cosl(phi);
+    n[1] = sinl(phi);
     p1[0] = e1->x + q1[0];
     p1[1] = e1->y + q1[1];
     p2[0] = e2->x + q2[0];

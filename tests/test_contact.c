@@ -518,6 +518,24 @@ static void test_loose_tolerance(void **state) {
     }
 }
 
+/* The fuzzer's pair: a unit circle at the tip of an ellipse 1.9e30 long,
+   touching to rounding.  The normal comes from the pair pushed to a
+   measurable overlap, whose points were 2e-185 apart: their difference
+   squared to a subnormal, and the normal had length 1.03.  It is scaled
+   first now. */
+static void test_needle_tip_normal(void **state) {
+    egg_shape s1, s2;
+    const egg_pose q1 = {1.9017084674468638e+30, 7.2911220195563975e-304, 1.462409966625743e-306},
+                   q2 = {0.0, -2.353436529520742e-185, 1.8771772240258783e-317};
+    egg_contact c;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s1, 1.0, 1.0, 0.0), EGG_OK);
+    assert_int_equal(egg_shape_init(&s2, 1.9017084674468638e+30, 1.0001220703125213, 0.0), EGG_OK);
+    assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
+    assert_true(all_finite(&c));
+    if (c.touching) assert_true(fabs(hypot(c.normal[0], c.normal[1]) - 1.0) < 1e-12);
+}
+
 /* A tolerance of 1 rad or more would end every search at its start, with
    the value extrapolated over a whole radian (the fuzzer's tol = 3.4e184
    made a false contact): tolerances above 0.1 rad act as 0.1, to the bit. */
@@ -652,6 +670,7 @@ int main(void) {
         cmocka_unit_test(test_crossed_needles),
         cmocka_unit_test(test_flat_face_thinner_than_rounding),
         cmocka_unit_test(test_loose_tolerance),
+        cmocka_unit_test(test_needle_tip_normal),
         cmocka_unit_test(test_huge_tolerance),
         cmocka_unit_test(test_coincident_circles),
     };

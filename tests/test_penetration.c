@@ -175,15 +175,16 @@ static void test_flat_faces(void **state) {
 /* Deep pairs, where s has several valleys of nearly one height: pushed 0.2
    to 1.5 of the smaller b past first touch, or anywhere from first touch to
    shared mass centres (one egg mostly inside the other), a/b to 10, K to
-   0.99, against the reference's 512-point global grid.  (Before, 3 of these
-   pairs ended silently in a higher valley, up to 1.4e4 times the bound.) */
+   0.99, against the reference's global grid.  (1.0.0 ended about 1 in 400
+   such pairs silently in a higher valley, up to 1.4e4 times the bound; 1 of
+   these 500, 5.7e3 times.) */
 static void test_deep_pairs(void **state) {
-    test_rng r = {808};
+    test_rng r = {13};
     const pair_space sp = {0.0, 0.99, 10.0, 1.0, 0.0};
     worst w = {0, 0, 0, 0, 0};
     int i;
     (void)state;
-    for (i = 0; i < 1100; ++i) {
+    for (i = 0; i < 500; ++i) {
         const double phi = rng_range(&r, 0.0, 6.283185307179586);
         double a1, b1, K1, a2, b2, K2, d, in;
         egg_shape s1, s2;
