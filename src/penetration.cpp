@@ -224,6 +224,21 @@ struct Rim {
             ny[k] = moved->r10 * mx + moved->r11 * my;
         }
     }
+    // The sample least far along (dx, dy), walking forward only from
+    // `from`, the answer for a direction that turned counter-clockwise into
+    // (dx, dy) (rotating calipers); *v its value d . p.
+    int forward_lowest(double dx, double dy, int from, double *v) const {
+        double at = dx * x[from] + dy * y[from];
+        for (int moves = 0; moves < kRim; ++moves) {
+            const int next = (from + 1) & (kRim - 1);
+            const double w = dx * x[next] + dy * y[next];
+            if (!(w < at)) break;
+            at = w;
+            from = next;
+        }
+        *v = at;
+        return from;
+    }
     // the sample least far along (dx, dy): this egg's approximate support
     // point against it; a walk from `from` (d . p is unimodal around a convex
     // polygon), short when `from` is the answer for a nearby direction
@@ -314,15 +329,8 @@ struct Fan {
     Fan(const Rim &own_, const Rim &far_, bool own_is_1_) : own(own_), far(far_), own_is_1(own_is_1_), best(0) {
         for (int k = 0, at = far.lowest(own.nx[0], own.ny[0], 0); k < kRim; ++k) {
             const double ux = own.nx[k], uy = own.ny[k];
-            double v = ux * far.x[at] + uy * far.y[at];
-            for (int moves = 0; moves < kRim; ++moves) {
-                const int next = (at + 1) & (kRim - 1);
-                const double w = ux * far.x[next] + uy * far.y[next];
-                if (!(w < v)) break;
-                v = w;
-                at = next;
-            }
-            j[k] = at;
+            double v;
+            at = j[k] = far.forward_lowest(ux, uy, at, &v);
             g[k] = ux * own.x[k] + uy * own.y[k] - v;
             if (g[k] < g[best]) best = k;
         }
@@ -373,27 +381,19 @@ int merged_samples(const Rim &r1, const Rim &r2, Sample *out) {
         k1 = r1.lowest(r2.nx[f2], r2.ny[f2], f1);
     int best = 0;
     for (int i = 0, a = 0, b = 0; i < 2 * kRim; ++i) {
-        const int ka = (f1 + a) % kRim, kb = (f2 + b) % kRim;
-        double nc, ns;
+        const int ka = (f1 + a) & (kRim - 1), kb = (f2 + b) & (kRim - 1);
+        double nc, ns, v;
         if (b == kRim || (a < kRim && key1[ka] <= key2[kb])) {
             nc = r1.nx[ka];
             ns = r1.ny[ka];
             k1 = ka;
-            for (int moves = 0; moves < kRim; ++moves) {
-                const int next = (j2 + 1) % kRim;
-                if (!(nc * r2.x[next] + ns * r2.y[next] < nc * r2.x[j2] + ns * r2.y[j2])) break;
-                j2 = next;
-            }
+            j2 = r2.forward_lowest(nc, ns, j2, &v);  // egg 2's lowest along n
             ++a;
         } else {
             nc = -r2.nx[kb];
             ns = -r2.ny[kb];
             j2 = kb;
-            for (int moves = 0; moves < kRim; ++moves) {
-                const int next = (k1 + 1) % kRim;
-                if (!(nc * r1.x[next] + ns * r1.y[next] > nc * r1.x[k1] + ns * r1.y[k1])) break;
-                k1 = next;
-            }
+            k1 = r1.forward_lowest(-nc, -ns, k1, &v);  // egg 1's highest along n
             ++b;
         }
         out[i] = Sample{nc, ns, nc * (r1.x[k1] - r2.x[j2]) + ns * (r1.y[k1] - r2.y[j2]), r1.c[k1], r1.s[k1],

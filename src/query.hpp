@@ -227,8 +227,8 @@ inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, cons
 // it on every pair that passes the bounding circles (in a granular gas a
 // fifth of the near misses end here), and so does the depth query (1% of
 // its cost); the GP pair queries, mostly asked about touching pairs, do
-// without it, but for needles (kNeedleAspect).  Two circles skip it: their
-// circles are exact.
+// without it, but for needles and flat faces (kNeedleAspect, kFlatFaceK).
+// Two circles skip it: their circles are exact.
 // bmax from its closed form (geometry.hpp; recovering it from rmax, the box
 // corner's distance, cancels to 0 when b is below the rounding of a: a/b =
 // 4e9 made a touching pair "apart"); the margin, far above the rounding of

@@ -436,6 +436,28 @@ static void test_needle_thinner_than_rounding(void **state) {
     print_message("needles: %d placements, every verdict geometric\n", cases);
 }
 
+/* The pair is apart in the GP query, in egg_touching (in the order given,
+   or swapped) and in the batch at every level. */
+static void assert_apart_everywhere(const egg_shape s[2], const egg_pose q[2], const egg_options *o,
+                                    int touching_swapped) {
+    const int shape_of[2] = {0, 1};
+    const egg_pair pr = {0, 1};
+    egg_contact c, bc[1];
+    int t = -1, nc = -1, level;
+    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], o, &c), EGG_OK);
+    assert_int_equal(c.touching, 0);
+    if (touching_swapped)
+        assert_int_equal(egg_touching(&s[1], &q[1], &s[0], &q[0], o, &t), EGG_OK);
+    else
+        assert_int_equal(egg_touching(&s[0], &q[0], &s[1], &q[1], o, &t), EGG_OK);
+    assert_int_equal(t, 0);
+    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, o, 1, NULL, bc, 1, &nc, NULL),
+                         EGG_OK);
+        assert_int_equal(nc, 0);
+    }
+}
+
 /* Two needles of a/b = 1e34, one across the other's axis but 1.3e33 short of
    it (the fuzzer's pair): apart, in the pair queries and in the batch (the
    boxes settle needles, src/query.hpp). */
@@ -443,22 +465,10 @@ static void test_crossed_needles(void **state) {
     egg_shape s[2];
     const egg_pose q[2] = {{5.5640403364587217e-309, 3.4118962160792753e-288, 1.5019248545182769e-307},
                            {1.5183976318033763e-47, -7.5288929608489629e+33, 1.1125369292826755e-307}};
-    const int shape_of[2] = {0, 1};
-    const egg_pair pr = {0, 1};
-    egg_contact c, bc[1];
-    int t = -1, nc = -1, level;
     (void)state;
     assert_int_equal(egg_shape_init(&s[0], 6.2307562302417929e+33, 0.6, 9.1549009135328562e-06), EGG_OK);
     assert_int_equal(egg_shape_init(&s[1], 0.59999999999857245, 6.2307562298187272e+33, 0.6), EGG_OK);
-    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
-    assert_int_equal(c.touching, 0);
-    assert_int_equal(egg_touching(&s[1], &q[1], &s[0], &q[0], NULL, &t), EGG_OK);
-    assert_int_equal(t, 0);
-    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
-        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, NULL, 1, NULL, bc, 1, &nc, NULL),
-                         EGG_OK);
-        assert_int_equal(nc, 0);
-    }
+    assert_apart_everywhere(s, q, NULL, 1);
 }
 
 /* A blunt face flat to 1 - K = 4e-15 leaves the potential near it rounding
@@ -469,22 +479,10 @@ static void test_flat_face_thinner_than_rounding(void **state) {
     egg_shape s[2];
     const egg_pose q[2] = {{2.0, 6.0957819383892999e-320, 0.5625},
                            {0.29999999999999999, 5.5626846462680035e-309, 1.6996415770136562e+184}};
-    const int shape_of[2] = {0, 1};
-    const egg_pair pr = {0, 1};
-    egg_contact c, bc[1];
-    int t = -1, nc = -1, level;
     (void)state;
     assert_int_equal(egg_shape_init(&s[0], 2.0, 0.5, 1.0 - ldexp(1.0, -48)), EGG_OK);
     assert_int_equal(egg_shape_init(&s[1], 0.0625, 0.062506103515624994, 0.69999999999999996), EGG_OK);
-    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
-    assert_int_equal(c.touching, 0);
-    assert_int_equal(egg_touching(&s[0], &q[0], &s[1], &q[1], NULL, &t), EGG_OK);
-    assert_int_equal(t, 0);
-    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
-        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, NULL, 1, NULL, bc, 1, &nc, NULL),
-                         EGG_OK);
-        assert_int_equal(nc, 0);
-    }
+    assert_apart_everywhere(s, q, NULL, 0);
 }
 
 /* The fuzzer's pair: an egg of a/b = 1.2e5 by a small one that the boxes
@@ -496,26 +494,14 @@ static void test_flat_face_thinner_than_rounding(void **state) {
 static void test_loose_tolerance(void **state) {
     egg_shape s[2];
     const egg_pose q[2] = {{0.0, 0.0, 37355.519999999997}, {2.79, 4.6672644257041788e-62, 4.6672616431319304e-62}};
-    const int shape_of[2] = {0, 1};
-    const egg_pair pr = {0, 1};
     egg_options o;
-    egg_contact c, bc[1];
-    int t = -1, nc = -1, level;
     (void)state;
     egg_options_default(&o);
     o.tol = 1.6;
     o.max_iter = 128;
     assert_int_equal(egg_shape_init(&s[0], 33177.599999999999, 0.27629878025428356, 0.005), EGG_OK);
     assert_int_equal(egg_shape_init(&s[1], 2.5, 0.18, 0.54), EGG_OK);
-    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], &o, &c), EGG_OK);
-    assert_int_equal(c.touching, 0);
-    assert_int_equal(egg_touching(&s[0], &q[0], &s[1], &q[1], &o, &t), EGG_OK);
-    assert_int_equal(t, 0);
-    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
-        assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, &o, 1, NULL, bc, 1, &nc, NULL),
-                         EGG_OK);
-        assert_int_equal(nc, 0);
-    }
+    assert_apart_everywhere(s, q, &o, 0);
 }
 
 /* The fuzzer's pair: a unit circle at the tip of an ellipse 1.9e30 long,
