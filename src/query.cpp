@@ -57,21 +57,21 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 // have several valleys) a near miss is confirmed by the second search, and
 // P1 searched again from P2 and a dense sampling if that one finds an overlap
 // (the overlap is then certain, P1 hides in a narrow valley: a rare case,
-// allowed to cost).  `local` says the searches can stop in a local minimum
-// (Newton; GSL's grid is global): then deep pairs (query.hpp) have their
-// verdict confirmed by a sampled search, and the deepest their particular
-// points checked by sampled searches.
-template <class Search1, class Search2>
-GpResult gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21, Level level,
-                  bool hard, bool local, Search1 search1, Search2 search2) {
-    const PairStarts st = pair_starts(s1, s2, T12, T21);
+// allowed to cost).  `Deep`, for searches that can stop in a local minimum
+// (Newton; GSL's grid is global) on a pair that may be deep (query.hpp):
+// then a deep pair has its verdict confirmed by a sampled search, and the
+// deepest their particular points checked by sampled searches.  st: the
+// pair's starts and nearnesses (pair_starts).
+template <bool Deep, class Search1, class Search2>
+GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard, Search1 search1,
+                  Search2 search2) {
     const double near21 = st.near21, near12 = st.near12, u1x = st.u1x, u1y = st.u1y, u2x = st.u2x, u2y = st.u2y;
     const bool centre_in = near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
     // a verdict near a deep pair is confirmed (a near miss there may be a
     // missed valley); particular points are checked where a mass centre is
     // inside the other egg or nearer still (light overlaps hardly ever)
-    const bool deep = local && deep_pair(near21, near12);
-    const bool deep_points = local && min2(near21, near12) < kDeepPointsNearness;
+    const bool deep = Deep && deep_pair(near21, near12);
+    const bool deep_points = Deep && min2(near21, near12) < kDeepPointsNearness;
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
     r.converged = true;
@@ -302,10 +302,10 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
 }
 
 
-template <bool Egg1, bool Egg2>
-GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set,
-                   int samples) {
-    const Frame T21 = T12.inverse();
+// The Newton GP solve, for pairs that may be deep or (Deep false) are not.
+template <bool Egg1, bool Egg2, bool Deep>
+GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
+                         const PairStarts &st, Level level, const Settings &set, int samples) {
     const AlongBoundary<Egg1, Egg2> along1{CurveMap(s1, s2, T12)};
     const AlongBoundary<Egg2, Egg1> along2{CurveMap(s2, s1, T21)};
     // Starts (query.hpp): with a hint point, the boundary point it projects
@@ -336,7 +336,26 @@ GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, L
     auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal, int at_least) {
         return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal, at_least);
     };
-    return gp_solve(s1, s2, T12, T21, level, samples > 0, true, search1, search2);
+    return gp_solve<Deep>(T12, st, level, samples > 0, search1, search2);
+}
+
+// Deep pairs (query.hpp's deep_pair), out of line: their sampled searches,
+// inlined into the hot clone beside the light pairs' searches, cost those
+// registers (5% more instructions on a light ellipse pair, 1% on an egg).
+// A deep pair pays a call, next to searches that sample the boundary.
+template <bool Egg1, bool Egg2>
+EGG_COLD GpResult newton_gp_deep(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
+                                 const PairStarts &st, Level level, const Settings &set, int samples) {
+    return newton_gp_solve<Egg1, Egg2, true>(s1, s2, T12, T21, st, level, set, samples);
+}
+
+template <bool Egg1, bool Egg2>
+GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set,
+                   int samples) {
+    const Frame T21 = T12.inverse();
+    const PairStarts st = pair_starts(s1, s2, T12, T21);
+    if (deep_pair(st.near21, st.near12)) return newton_gp_deep<Egg1, Egg2>(s1, s2, T12, T21, st, level, set, samples);
+    return newton_gp_solve<Egg1, Egg2, false>(s1, s2, T12, T21, st, level, set, samples);
 }
 
 // Two circles: the particular points lie on the line of centres.
@@ -411,7 +430,7 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     auto search2 = [&](bool, double, double, double, double, Goal, int) {
         return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter);
     };
-    return gp_solve(s1, s2, T12, T21, level, false, false, search1, search2);
+    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, false, search1, search2);
 }
 
 

@@ -131,9 +131,9 @@ struct PairStarts {
 };
 
 inline PairStarts pair_starts(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21) {
-    double c2x, c2y, c1x, c1y;
-    T21.apply(s2.xc, 0.0, &c2x, &c2y);  // egg 2's mass centre in egg 1's frame
-    T12.apply(s1.xc, 0.0, &c1x, &c1y);  // egg 1's mass centre in egg 2's frame
+    // the mass centres (xc, 0): egg 2's in egg 1's frame, egg 1's in egg 2's
+    const double c2x = T21.r00 * s2.xc + T21.ox, c2y = T21.r10 * s2.xc + T21.oy;
+    const double c1x = T12.r00 * s1.xc + T12.ox, c1y = T12.r10 * s1.xc + T12.oy;
     return PairStarts{nearness(s1, c2x, c2y), nearness(s2, c1x, c1y), c2x - s1.xc, c2y, c1x - s2.xc, c1y};
 }
 
