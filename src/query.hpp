@@ -26,6 +26,17 @@
 #else
 #define EGG_COLD
 #endif
+// Off the hot path but still searching (deep pairs): not inlined into the hot
+// clone, and cloned and flattened itself, so that it runs the same code as
+// the hot path's (the baseline clone's would cost 20% more instructions).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(EGG_NO_CLONES)
+#define EGG_SIDE_CLONES __attribute__((noinline, flatten, target_clones("arch=x86-64-v3", "default")))
+#elif defined(__GNUC__)
+#define EGG_SIDE_CLONES __attribute__((noinline))
+#else
+#define EGG_SIDE_CLONES
+#endif
 
 namespace egg {
 

@@ -70,6 +70,13 @@ set_target_properties(dump_contacts_baseline PROPERTIES LINKER_LANGUAGE CXX)
 target_link_libraries(dump_contacts_baseline PRIVATE eggcontact_baseline m)
 add_test(NAME clones_same_bits
          COMMAND sh -c "$<TARGET_FILE:dump_contacts> > clones_a.txt && $<TARGET_FILE:dump_contacts_baseline> > clones_b.txt && cmp clones_a.txt clones_b.txt")
+# ... and, more directly, no fused multiply-add in the library, which GCC's
+# vectorizer can emit despite -ffp-contract=off (the script says how).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME no_fused_multiply_add COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/no_fma.sh
+                                              $<TARGET_FILE:eggcontact> ${CMAKE_OBJDUMP})
+  set_tests_properties(no_fused_multiply_add PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 if(EGG_WITH_FORTRAN)
   add_executable(test_fortran_layout fortran/test_fortran_layout.f90 fortran/layout_c.c)
