@@ -452,7 +452,7 @@ constexpr double kLightDepth = 0.2;
 // The nested search from a sample, where the joint one gave up (after
 // `joint`'s evaluations): Newton on phi, each support point by its own
 // Newton search; where that does not converge, bisection on the sign of s'.
-EGG_COLD MtdResult nested_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Sample &m,
+EGG_SIDE_CLONES MtdResult nested_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Sample &m,
                               const Settings &set, const MtdResult &joint) {
     Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
     sep.w1.c = m.c1;
@@ -649,10 +649,10 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
     return r;
 }
 
-}  // namespace
-
-int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                      const Settings &set, egg_contact *out, bool *circles_apart) {
+// The depth query, cloned as the pair query is (query.hpp), and internal
+// for the same reason: the clones' dispatcher stays out of the symbols.
+EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
+                                    const egg_pose &q2, const Settings &set, egg_contact *out, bool *circles_apart) {
     *out = egg_contact{};
     PairFrame f;
     const bool apart = !pair_frame(s1, q1, s2, q2, &f);
@@ -681,6 +681,13 @@ int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &
     out->overlap = r.depth;
     write_points(s2, q2, f, r.nc, r.ns, r.P1x, r.P1y, r.P2x, r.P2y, out);
     return status;
+}
+
+}  // namespace
+
+int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                      const Settings &set, egg_contact *out, bool *circles_apart) {
+    return penetration_impl(s1, q1, s2, q2, set, out, circles_apart);
 }
 
 }  // namespace egg
