@@ -602,10 +602,9 @@ Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const S
     return newton_from(h, -s.a * vx, -s.b * vy, -s.a * vx, -s.b * vy, 0, set, Goal::kMinimum);
 }
 
-}  // namespace
-
-int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
-               const Settings &set, egg_contact *out) {
+// The wall query, cloned as the pair query is, and internal for the same reason.
+EGG_HOT_CLONES int wall_impl(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
+                             const Settings &set, egg_contact *out) {
     *out = egg_contact{};
     // the caller's normal may have any length, 1e-300 or 1e300: scaled first,
     // so that its square neither underflows nor overflows
@@ -657,6 +656,13 @@ int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], co
           std::isfinite(out->p2[1]) && std::isfinite(out->point[0]) && std::isfinite(out->point[1])))
         return wall_unformable(out);
     return status;
+}
+
+}  // namespace
+
+int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
+               const Settings &set, egg_contact *out) {
+    return wall_impl(s, q, origin, normal, set, out);
 }
 
 }  // namespace egg
