@@ -7,7 +7,9 @@
 //   egg_contact_query (api.cpp: validation)
 //   -> pair_query_impl    bounding circles, frame (frame_of_pair), solver
 //   -> newton_dispatch    shape kinds: circles closed form, else newton_gp<>
-//   -> newton_gp          the two searches' objectives and starts
+//   -> newton_gp          the pair's starts; deep pairs on to newton_gp_deep
+//                         (out of line), the rest solved here
+//   -> newton_gp_solve    the two searches' objectives and starts
 //   -> gp_solve           P1, the verdict, P2, the deep and missed-valley checks
 //   -> newton_from        the starts (facing, hint, sampled), the second look
 //   -> newton_minimize    the modified Newton loop (newton.hpp)
@@ -346,8 +348,9 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
 // registers of its own too: a packed scene's pairs cost 28% fewer
 // instructions than inlined.
 template <bool Egg1, bool Egg2>
-EGG_SIDE_CLONES GpResult newton_gp_deep(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
-                                 const PairStarts &st, Level level, const Settings &set, int samples) {
+EGG_SIDE_CLONES GpResult newton_gp_deep(const egg_shape &s1, const egg_shape &s2, const Frame &T12,
+                                        const Frame &T21, const PairStarts &st, Level level, const Settings &set,
+                                        int samples) {
     return newton_gp_solve<Egg1, Egg2, true>(s1, s2, T12, T21, st, level, set, samples);
 }
 

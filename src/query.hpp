@@ -7,13 +7,14 @@
 
 #include <cmath>
 
-// The pair query is compiled twice on x86-64 with GCC:
-// for the baseline and for x86-64-v3 (AVX2), whose three-operand
-// instructions need ~15% fewer instructions; the loader picks one per CPU (an
-// ifunc: no state of ours).  Everything it calls is inlined into it
-// (flatten), so the whole hot path gets the better code and no call
-// boundaries.  Floating-point contraction is off in every build
-// (-ffp-contract=off), so both clones give the same bits.
+// The pair, depth and wall queries and the batch's chunks are compiled twice
+// on x86-64 with GCC: for the baseline and for x86-64-v3 (AVX2), whose
+// three-operand instructions need ~15% fewer instructions; the loader picks
+// one per CPU (an ifunc: no state of ours).  Everything they call is inlined
+// into them (flatten), so the whole hot path gets the better code and no
+// call boundaries.  Floating-point contraction is off in every build
+// (-ffp-contract=off), so both clones give the same bits (the tests
+// clones_same_bits and no_fused_multiply_add).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(EGG_NO_CLONES)
 #define EGG_HOT_CLONES __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
