@@ -181,7 +181,9 @@ bench: deps
 # The whole suite under AddressSanitizer + UndefinedBehaviorSanitizer, and the
 # threaded test under ThreadSanitizer (CI runs both).  The packaging tests
 # (install, symbols, ABI) and the timing smoke test are for the plain build.
-SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# (-fno-var-tracking-assignments: the instrumented deep-pair solves, flattened,
+# exceed GCC's variable-tracking limit, which it notes and then drops anyway)
+SAN_FLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -fno-var-tracking-assignments
 # (the LIGGGHTS host is left out: LIGGGHTS and Open MPI are not instrumented
 # and their own allocations at exit would read as leaks)
 sanitize: deps
