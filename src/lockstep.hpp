@@ -52,11 +52,13 @@ struct LaneSearch {
         M.KA = KA[v]; M.qA = qA[v]; M.KB = KB[v];
         return M;
     }
-    // the lane's result is not the one-at-a-time search's: repeat it (a last
-    // step beyond kQuadratic: newton_minimize evaluates its value)
+    // the lane's result is not the one-at-a-time search's: repeat it (an
+    // untrusted last step: newton_minimize evaluates its value; g1, g2 are
+    // still those the step was taken from)
     bool fallback(int l) const {
+        const double dl = at(d, l), change = dl * (at(g1, l) + 0.5 * dl * at(g2, l));  // model_change
         return at(state, l) == kMaxIter || on_ghost_line(at(KB, l), at(X, l)) ||
-               (at(state, l) == kLastStep && std::fabs(at(d, l)) >= kQuadratic);
+               (at(state, l) == kLastStep && untrusted_last_step(dl, change));
     }
 };
 

@@ -71,8 +71,25 @@ template <class T>
 inline auto near_minimum(const PotentialAlongT<T> &e) { return all_of(e.g2 > 0.0, abs_of(e.g1) < 0.5 * e.g2); }
 
 // The value after the last (tiny) step, by Taylor (error ~ g3 d^3).
+// The quadratic model's change of the value over a step d from e, and the
+// value it predicts.
 template <class T>
-inline T value_after(const PotentialAlongT<T> &e, T d) { return e.g + d * (e.g1 + 0.5 * d * e.g2); }
+inline T model_change(const PotentialAlongT<T> &e, T d) { return d * (e.g1 + 0.5 * d * e.g2); }
+template <class T>
+inline T value_after(const PotentialAlongT<T> &e, T d) { return e.g + model_change(e, d); }
+
+// A last step the model is not trusted over (its value is evaluated where
+// it lands): beyond kQuadratic in t, or one over which the model changes
+// the value by kModelChange or more.  On a converged step the change is a
+// rounding's worth (at most 1.1e-11 over the tests' and benchmarks' pairs);
+// a larger one means the step crosses more than the model sees: a boundary
+// racing through the other egg's frame (a needle's tip past a sliver a
+// million times thinner, 4e8 of its radii per radian) from a start beyond
+// a ghost line, whose model predicted -1 where the value was 3.3.
+constexpr double kModelChange = 1e-9;
+inline bool untrusted_last_step(double d, double change) {
+    return std::fabs(d) >= kQuadratic || std::fabs(change) >= kModelChange;
+}
 
 // The clamped potential at a point of B's scaled frame is at least xi^2 - 1
 // (the y term is never negative).  The Taylor value is held to that: where
@@ -102,16 +119,17 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
         if (std::fabs(d) < tol) {
             // converged: take the last step; the point where it lands
             // exactly, the value by Taylor, no derivatives -- where the
-            // quadratic model is trusted.  A longer last step (a tol above
-            // kQuadratic) gets the value evaluated there: the model can
-            // predict anything over it (tol = 0.1 along an egg of a/b = 1e5
-            // made a false contact).
+            // quadratic model is trusted.  An untrusted last step (a tol
+            // above kQuadratic, or a change beyond kModelChange) gets the
+            // value evaluated there: the model can predict anything over it
+            // (tol = 0.1 along an egg of a/b = 1e5 made a false contact).
             rotate(&c, &s, d);
-            if (std::fabs(d) >= kQuadratic) {
+            const double change = model_change(e, d);
+            if (untrusted_last_step(d, change)) {
                 const PotentialAlong t = obj(c, s);
                 return Minimum{c, s, t.g, t.X, t.Y, m.evaluations + 1, true};
             }
-            m = Minimum{c, s, value_after(e, d), 0.0, 0.0, m.evaluations, true};
+            m = Minimum{c, s, e.g + change, 0.0, 0.0, m.evaluations, true};
             obj.point(c, s, &m.X, &m.Y);
             m.g = max2(m.g, obj.floor(m.X));
             return m;

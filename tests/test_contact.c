@@ -504,6 +504,30 @@ static void test_loose_tolerance(void **state) {
     assert_apart_everywhere(s, q, &o, 0);
 }
 
+/* The fuzzer's pair: an egg of a/b = 825 whose flank passes 0.036 from a
+   sliver 65 000 times taller than wide.  Along the egg, the sliver's scaled
+   frame moves 4e8 of its radii per radian: a sampled search's last Newton
+   step, 6e-9 rad from beyond the sliver's ghost line, had a Taylor value of
+   -1 where the potential was 3.3 (a false contact; GSL, the depth and the
+   batch said apart).  A last step over which the model changes the value by
+   1e-9 or more now gets its value evaluated. */
+static void test_model_change(void **state) {
+    egg_shape s[2];
+    const egg_pose q[2] = {{8.5377174402118378e-315, 1.0625003842706064, -1.0},
+                           {1.519800703439246e-47, 1.4180240149116629e-312, 0.0}};
+    egg_options chk;
+    egg_contact c;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s[0], 416.000244140625, 0.5042724609375, 5.4323092248710971e-311), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 9.5367431640625e-07, 0.062506103515976713, 0.69999999999999996), EGG_OK);
+    assert_apart_everywhere(s, q, NULL, 0);
+    assert_apart_everywhere(s, q, NULL, 1);
+    egg_options_default(&chk);
+    chk.solver = EGG_SOLVER_CHECKED;
+    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], &chk, &c), EGG_OK);
+    assert_int_equal(c.touching, 0);
+}
+
 /* The fuzzer's pair: a unit circle at the tip of an ellipse 1.9e30 long,
    touching to rounding.  The normal comes from the pair pushed to a
    measurable overlap, whose points were 2e-185 apart: their difference
@@ -657,6 +681,7 @@ int main(void) {
         cmocka_unit_test(test_flat_face_thinner_than_rounding),
         cmocka_unit_test(test_loose_tolerance),
         cmocka_unit_test(test_needle_tip_normal),
+        cmocka_unit_test(test_model_change),
         cmocka_unit_test(test_huge_tolerance),
         cmocka_unit_test(test_coincident_circles),
     };
