@@ -56,9 +56,9 @@ struct LaneSearch {
     // untrusted last step: newton_minimize evaluates its value; g1, g2 are
     // still those the step was taken from)
     bool fallback(int l) const {
-        const double dl = at(d, l), change = dl * (at(g1, l) + 0.5 * dl * at(g2, l));  // model_change
         return at(state, l) == kMaxIter || on_ghost_line(at(KB, l), at(X, l)) ||
-               (at(state, l) == kLastStep && untrusted_last_step(dl, change));
+               (at(state, l) == kLastStep &&
+                untrusted_last_step(at(d, l), model_change(at(g1, l), at(g2, l), at(d, l))));
     }
 };
 

@@ -70,13 +70,13 @@ inline auto miss_certain(const PotentialAlongT<T> &e, T d) {
 template <class T>
 inline auto near_minimum(const PotentialAlongT<T> &e) { return all_of(e.g2 > 0.0, abs_of(e.g1) < 0.5 * e.g2); }
 
-// The value after the last (tiny) step, by Taylor (error ~ g3 d^3).
-// The quadratic model's change of the value over a step d from e, and the
-// value it predicts.
+// The quadratic model's change of the value over a step d from a point of
+// slope g1 and curvature g2, and the value it predicts after the last
+// (tiny) step from e (error ~ g3 d^3).
 template <class T>
-inline T model_change(const PotentialAlongT<T> &e, T d) { return d * (e.g1 + 0.5 * d * e.g2); }
+inline T model_change(T g1, T g2, T d) { return d * (g1 + 0.5 * d * g2); }
 template <class T>
-inline T value_after(const PotentialAlongT<T> &e, T d) { return e.g + model_change(e, d); }
+inline T value_after(const PotentialAlongT<T> &e, T d) { return e.g + model_change(e.g1, e.g2, d); }
 
 // A last step the model is not trusted over (its value is evaluated where
 // it lands): beyond kQuadratic in t, or one over which the model changes
@@ -124,7 +124,7 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
             // value evaluated there: the model can predict anything over it
             // (tol = 0.1 along an egg of a/b = 1e5 made a false contact).
             rotate(&c, &s, d);
-            const double change = model_change(e, d);
+            const double change = model_change(e.g1, e.g2, d);
             if (untrusted_last_step(d, change)) {
                 const PotentialAlong t = obj(c, s);
                 return Minimum{c, s, t.g, t.X, t.Y, m.evaluations + 1, true};

@@ -453,7 +453,7 @@ constexpr double kLightDepth = 0.2;
 // `joint`'s evaluations): Newton on phi, each support point by its own
 // Newton search; where that does not converge, bisection on the sign of s'.
 EGG_SIDE_CLONES MtdResult nested_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Sample &m,
-                              const Settings &set, const MtdResult &joint) {
+                                     const Settings &set, const MtdResult &joint) {
     Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
     sep.w1.c = m.c1;
     sep.w1.s = m.sn1;

@@ -59,11 +59,11 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 // have several valleys) a near miss is confirmed by the second search, and
 // P1 searched again from P2 and a dense sampling if that one finds an overlap
 // (the overlap is then certain, P1 hides in a narrow valley: a rare case,
-// allowed to cost).  `Deep`, for searches that can stop in a local minimum
-// (Newton; GSL's grid is global) on a pair that may be deep (query.hpp):
-// then a deep pair has its verdict confirmed by a sampled search, and the
-// deepest their particular points checked by sampled searches.  st: the
-// pair's starts and nearnesses (pair_starts).
+// allowed to cost).  `Deep`: the pair is deep (query.hpp's deep_pair, which
+// the caller tested) and the searches can stop in a local minimum (Newton;
+// GSL's grid is global); then its verdict is confirmed by a sampled search,
+// and for the deepest pairs the particular points are checked by sampled
+// searches.  st: the pair's starts and nearnesses (pair_starts).
 template <bool Deep, class Search1, class Search2>
 GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard, Search1 search1,
                   Search2 search2) {
@@ -72,7 +72,6 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard
     // a verdict near a deep pair is confirmed (a near miss there may be a
     // missed valley); particular points are checked where a mass centre is
     // inside the other egg or nearer still (light overlaps hardly ever)
-    const bool deep = Deep && deep_pair(near21, near12);
     const bool deep_points = Deep && min2(near21, near12) < kDeepPointsNearness;
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
     GpResult r{};
@@ -85,7 +84,7 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard
     r.evaluations = m1.evaluations;
     r.converged = m1.converged;
     r.touching = m1.g < 0.0 || centre_in;
-    if (!r.touching && (hard || deep)) {
+    if (!r.touching && (hard || Deep)) {
         const Minimum m2 = search2(false, 0.0, 0.0, u2x, u2y, goal, 0);
         r.evaluations += m2.evaluations;
         if (m2.g < 0.0) {  // the first search missed the overlap
@@ -100,7 +99,7 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard
     // one sampled search for a deep pair: it decides a near miss that both
     // searches saw (the boundaries cross or not), and checks a P1 that may
     // sit in a local valley
-    const bool decide = deep && !r.touching, check = deep_points && r.touching && level == Level::kContact;
+    const bool decide = Deep && !r.touching, check = deep_points && r.touching && level == Level::kContact;
     if (decide || check) {
         const Minimum again = search1(false, 0.0, 0.0, u1x, u1y, goal, kDeepSamples);
         r.evaluations += again.evaluations;
@@ -304,7 +303,7 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
 }
 
 
-// The Newton GP solve, for pairs that may be deep or (Deep false) are not.
+// The Newton GP solve, for deep pairs (Deep) or the others.
 template <bool Egg1, bool Egg2, bool Deep>
 GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
                          const PairStarts &st, Level level, const Settings &set, int samples) {

@@ -17,7 +17,8 @@
 // clones_same_bits and no_fused_multiply_add).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(EGG_NO_CLONES)
-#define EGG_HOT_CLONES __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
+#define EGG_CLONES flatten, target_clones("arch=x86-64-v3", "default")
+#define EGG_HOT_CLONES __attribute__((EGG_CLONES))
 #else
 #define EGG_HOT_CLONES
 #endif
@@ -30,9 +31,8 @@
 // Off the hot path but still searching (deep pairs): not inlined into the hot
 // clone, and cloned and flattened itself, so that it runs the same code as
 // the hot path's (the baseline clone's would cost 20% more instructions).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
-    !defined(EGG_NO_CLONES)
-#define EGG_SIDE_CLONES __attribute__((noinline, flatten, target_clones("arch=x86-64-v3", "default")))
+#if defined(EGG_CLONES)
+#define EGG_SIDE_CLONES __attribute__((noinline, EGG_CLONES))
 #elif defined(__GNUC__)
 #define EGG_SIDE_CLONES __attribute__((noinline))
 #else
