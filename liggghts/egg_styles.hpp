@@ -5,6 +5,7 @@
 #ifndef EGG_STYLES_HPP
 #define EGG_STYLES_HPP
 
+#include <string>
 #include <vector>
 
 #include "eggcontact.h"
@@ -29,10 +30,6 @@ void register_styles(LAMMPS_NS::LAMMPS *lmp);
 constexpr const char *kThetaName = "eggTheta";
 
 class FixEggHistory;
-
-// The contact geometry of one pair: `GP` is the paper's (egg_contact_query),
-// `DEPTH` the true depth (egg_penetration_query).
-enum class ContactDefinition { GP, DEPTH };
 
 class PairEgg : public LAMMPS_NS::Pair {
 public:
@@ -75,7 +72,8 @@ private:
 
     ForceLaw law_;
     egg_options options_;
-    ContactDefinition definition_ = ContactDefinition::GP;
+    ContactDefinition definition_ = kDefaultContact;
+    bool announced_ = false;  // the contact named in the log once
     std::vector<bool> has_shape_;     // by type
     std::vector<egg_shape> shapes_;    // by type - 1
     std::vector<egg_metrics> metrics_;
@@ -91,6 +89,12 @@ private:
     int contact_count_ = 0;
     double largest_overlap_ = 0.0;
 };
+
+// Error::one for the egg styles (one rank found the problem): LIGGGHTS'
+// writes the line to that rank's screen unflushed, and not to the log, before
+// MPI_Abort, so a screen that is a pipe or a file loses it.  This one
+// flushes it to the screen (stderr on ranks without one) and to the log.
+[[noreturn]] void stop_one(LAMMPS_NS::LAMMPS *lmp, const char *file, int line, const std::string &msg);
 
 // Finds pair_style egg (the shapes and the force law) or stops with an error
 // naming the caller.
@@ -136,11 +140,13 @@ public:
     void init() override;
     void initial_integrate(int vflag) override;
     void final_integrate() override;
-    // f_ID[1]: egg-egg contacts, f_ID[2]: largest overlap / smaller b
+    // f_ID[1]: egg-egg contacts, f_ID[2]: largest overlap / smaller b,
+    // f_ID[3]: kinetic energy, translation and rotation (the group's)
     double compute_vector(int n) override;
 
 private:
     void kick(int i);
+    int extensive_[3] = {0, 0, 1};  // which of f_ID[1..3] are extensive
     double density_ = 0.0;  // > 0: masses set to density x area
     double dtv_ = 0.0, dtf_ = 0.0;
     PairEgg *pair_ = nullptr;
@@ -156,6 +162,7 @@ public:
     void init() override;
     void setup(int vflag) override;
     void post_force(int vflag) override;
+    double compute_scalar() override;  // f_ID: the walls' spring energy
     void grow_arrays(int nmax) override;
     void copy_arrays(int i, int j, int delflag) override;
     void set_arrays(int i) override;
@@ -167,8 +174,11 @@ private:
         double origin[2];
         double normal[2];  // out of the solid, into the box
     };
+    void behind(int i, int w) const;
+
     Plane planes_[kMaxPlanes];
     int nplanes_ = 0;
+    double energy_ = 0.0;  // this rank's, at the last post_force
     PairEgg *pair_ = nullptr;
     double **shear_ = nullptr;  // 2 per plane
 };

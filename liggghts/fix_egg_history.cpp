@@ -93,7 +93,7 @@ void FixEggHistory::begin(int nlocal)
 void FixEggHistory::add(int i, tagint partner, const double shear[2])
 {
     int &n = next_count_[i];
-    if (n == kMaxPartners) error->one(FLERR, "pair_style egg: an egg touches more than 16 others at once");
+    if (n == kMaxPartners) stop_one(lmp, FLERR, "pair_style egg: an egg touches more than 16 others at once");
     const size_t k = static_cast<size_t>(i) * kMaxPartners + n;
     next_partner_[k] = partner;
     next_shear_[2 * k] = shear[0];

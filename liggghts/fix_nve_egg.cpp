@@ -24,9 +24,12 @@ FixNVEEgg::FixNVEEgg(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
     time_integrate = 1;
     vector_flag = 1;
-    size_vector = 2;
+    size_vector = 3;
     global_freq = 1;
-    extvector = 0;
+    // the kinetic energy is extensive (thermo_modify norm yes divides it by
+    // the atoms), the contact count and the overlap are not
+    extvector = -1;
+    extlist = extensive_;
     for (int iarg = 3; iarg < narg; iarg += 2) {
         if (std::strcmp(arg[iarg], "density") == 0 && iarg + 1 < narg) {
             char *end = nullptr;
@@ -59,7 +62,7 @@ void FixNVEEgg::init()
         if (mask[i] & groupbit) {
             if (density_ > 0.0) rmass[i] = density_ * pair_->metrics(type[i]).area;
             radius[i] = pair_->shape(type[i]).rbound;
-            if (!(rmass[i] > 0.0)) error->one(FLERR, "fix nve/egg: an egg has no mass (give density RHO or set mass)");
+            if (!(rmass[i] > 0.0)) stop_one(lmp, FLERR, "fix nve/egg: an egg has no mass (give density RHO or set mass)");
         }
 }
 
@@ -101,6 +104,22 @@ namespace egg_host {
 
 double FixNVEEgg::compute_vector(int n)
 {
+    if (n == 2) {
+        // translation and rotation, with each egg's own inertia (nve/sphere's
+        // 2/5 m r^2 and compute erotate/sphere are a sphere's)
+        double **v = atom->v, **omega = atom->omega;
+        const double *rmass = atom->rmass;
+        const int *type = atom->type, *mask = atom->mask;
+        double mine = 0.0;
+        for (int i = 0; i < atom->nlocal; i++)
+            if (mask[i] & groupbit)
+                mine += 0.5 * rmass[i] *
+                        (v[i][0] * v[i][0] + v[i][1] * v[i][1] +
+                         inertia_per_mass_[type[i] - 1] * omega[i][2] * omega[i][2]);
+        double all = 0.0;
+        MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+        return all;
+    }
     if (n == 0) {
         const double mine = pair_->contact_count();
         double all = 0.0;

@@ -14,6 +14,20 @@
 
 namespace egg_host {
 
+// The contact geometry a force acts along: `GP` is the paper's
+// (egg_contact_query: overlap |P1 - P2|, along P1 - P2), `DEPTH` the common
+// normal (egg_penetration_query: the minimum translation distance, along the
+// direction in which the two surface normals are opposite).
+enum class ContactDefinition { GP, DEPTH };
+
+// The default of pair_style egg and of the collision checks (bench/
+// collisions.cpp).  The depth: its gradient with respect to a translation is
+// its normal and with respect to a turn the torque of that normal at the
+// support points, so kn depth^2 / 2 is a potential and an elastic collision
+// keeps its energy.  The GP force along P1 - P2 is no potential's gradient
+// and does work over a collision (README, "Which contact to use").
+constexpr ContactDefinition kDefaultContact = ContactDefinition::DEPTH;
+
 struct ForceLaw {
     double kn = 0, kt = 0;          // normal and tangential stiffness (force / length)
     double gamman = 0, gammat = 0;  // damping per unit effective mass (1 / time)
@@ -93,6 +107,15 @@ inline PairForce contact_force(const ForceLaw &law, const double en[2], const do
     out.torque_i = ri[0] * out.f[1] - ri[1] * out.f[0];
     out.torque_j = -(rj[0] * out.f[1] - rj[1] * out.f[0]);
     return out;
+}
+
+// The energy held by a contact's springs: kn delta^2 / 2 + kt |shear|^2 / 2
+// (the tangential spring only where it is on).
+inline double spring_energy(const ForceLaw &law, double delta, const double shear[2])
+{
+    double e = 0.5 * law.kn * delta * delta;
+    if (law.tangential) e += 0.5 * law.kt * (shear[0] * shear[0] + shear[1] * shear[1]);
+    return e;
 }
 
 }  // namespace egg_host

@@ -2,6 +2,7 @@
 // egg_batch_contacts, and the force law of force_law.hpp.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -12,6 +13,7 @@
 #include "egg_styles.hpp"
 #include "error.h"
 #include "fix_property_atom.h"
+#include "lammps.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -19,6 +21,8 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "update.h"
+
+#include <mpi.h>
 
 using namespace LAMMPS_NS;
 
@@ -79,6 +83,11 @@ void PairEgg::allocate()
 void PairEgg::settings(int narg, char **arg)
 {
     const char *style = "pair_style egg";
+    // a pair_style line again starts from the defaults
+    definition_ = kDefaultContact;
+    law_.tangential = true;
+    egg_options_default(&options_);
+    announced_ = false;
     bool have[5] = {false, false, false, false, false};
     const char *names[5] = {"kn", "kt", "gamman", "gammat", "mu"};
     double *values[5] = {&law_.kn, &law_.kt, &law_.gamman, &law_.gammat, &law_.mu};
@@ -207,6 +216,16 @@ void PairEgg::init_style()
         history_ = static_cast<FixEggHistory *>(modify->fix[modify->nfix - 1]);
     }
     neighbor->request(this);
+    if (!announced_ && comm->me == 0) {
+        const char *what = definition_ == ContactDefinition::DEPTH
+                               ? "pair_style egg: contact depth (the common normal, egg_penetration_query; "
+                                 "elastic collisions keep their energy)\n"
+                               : "pair_style egg: contact gp (the paper's GP contact, egg_contact_query; its force "
+                                 "does work over a collision: README, \"Which contact to use\")\n";
+        if (screen) std::fputs(what, screen);
+        if (logfile) std::fputs(what, logfile);
+    }
+    announced_ = true;
 }
 
 // The neighbour cutoff of a type pair: the bounding circles about the mass
@@ -247,7 +266,7 @@ void PairEgg::contacts()
         const int *jlist = list->firstneigh[i];
         for (int jj = 0; jj < list->numneigh[i]; jj++) {
             const int j = jlist[jj] & NEIGHMASK;
-            if (tag[i] == tag[j]) error->one(FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
+            if (tag[i] == tag[j]) stop_one(lmp, FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
             egg_pair p;
             p.i = tag[i] < tag[j] ? i : j;
             p.j = tag[i] < tag[j] ? j : i;
@@ -269,7 +288,7 @@ void PairEgg::contacts()
     if (status == EGG_EINVAL || status == EGG_ERANGE) {
         const std::string msg = std::string("pair_style egg: the contact query refused the step: ") +
                                 egg_strerror(status) + " (a position or angle not finite?)";
-        error->one(FLERR, msg.c_str());
+        stop_one(lmp, FLERR, msg);
     }
     ncontacts_ = count;
 }
@@ -325,10 +344,28 @@ void PairEgg::compute(int eflag, int vflag)
             f[j][1] -= pf.f[1];
             torque[j][2] += pf.torque_j;
         }
-        if (evflag)
-            ev_tally_xyz(i, j, nlocal, 0, 0.0, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
+        if (evflag) {
+            // the springs' energy as the pair's (thermo keyword pe)
+            const double e = eflag_either ? spring_energy(law_, c.overlap, shear) : 0.0;
+            ev_tally_xyz(i, j, nlocal, 0, e, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
+        }
     }
     if (springs && advance) history_->commit(nlocal);
+}
+
+void stop_one(LAMMPS *lmp, const char *file, int line, const std::string &msg)
+{
+    int me = 0;
+    MPI_Comm_rank(lmp->world, &me);
+    FILE *out = lmp->screen ? lmp->screen : stderr;
+    std::fprintf(out, "ERROR on proc %d: %s (%s:%d)\n", me, msg.c_str(), file, line);
+    std::fflush(out);
+    if (lmp->logfile) {
+        std::fprintf(lmp->logfile, "ERROR on proc %d: %s (%s:%d)\n", me, msg.c_str(), file, line);
+        std::fflush(lmp->logfile);
+    }
+    MPI_Abort(lmp->world, 1);
+    std::abort();  // (MPI_Abort does not return)
 }
 
 PairEgg *find_pair_egg(LAMMPS *lmp, const char *caller)
