@@ -24,3 +24,15 @@ endif()
 if(BUILD_TESTING)
   add_test(NAME tradeoff_quick COMMAND egg_tradeoff --quick --csv tradeoff_quick.csv --svg tradeoff_quick.svg)
 endif()
+
+# Binary collisions with the host's force law (liggghts/force_law.hpp, which
+# needs no LIGGGHTS): energy after / before, GP against the depth.
+add_executable(egg_collisions collisions.cpp)
+set_target_properties(egg_collisions PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(egg_collisions PRIVATE ${PROJECT_SOURCE_DIR}/liggghts)
+target_compile_options(egg_collisions PRIVATE -Wall -Wextra)
+target_link_libraries(egg_collisions PRIVATE eggcontact_static m)
+if(BUILD_TESTING)
+  # the default contact keeps the energy of elastic collisions
+  add_test(NAME binary_collisions COMMAND egg_collisions --check)
+endif()
