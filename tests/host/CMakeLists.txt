@@ -13,4 +13,7 @@ add_test(NAME host_ranks_agree
 add_test(NAME host_matches_library COMMAND host_check library)
 add_test(NAME host_bad_input
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+# an elastic gas keeps its energy with the default contact
+add_test(NAME host_energy
+         COMMAND sh ${PROJECT_SOURCE_DIR}/bench/gas-energy $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/energy test)
 set_tests_properties(${EGG_HOST_TESTS} PROPERTIES ENVIRONMENT "${_mpi_env}" TIMEOUT 300)

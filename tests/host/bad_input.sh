@@ -69,5 +69,13 @@ case_ shape_of_a_type_pair "same types twice"
 scene "dimension 2" "$good_pair max_iter 1e9" "$good_shapes" > max_iter_too_large.in
 case_ max_iter_too_large "max_iter must be a whole number"
 
+# an egg fired at a wall faster than the spring can stop it: its mass centre
+# crosses the wall, and the run stops naming it
+scene "dimension 2" "$good_pair" "$good_shapes
+fix walls all wall/egg xplane 0.0 NULL
+set atom 1 vx -100
+timestep 1e-5" > behind_wall.in
+case_ behind_wall "egg 1 (atom ID) has its mass centre behind the wall xplane LO = 0"
+
 [ $failures -eq 0 ] || { echo "$failures case(s) failed"; exit 1; }
 echo "all cases refused as they should be"
