@@ -7,7 +7,13 @@
  * contact points marked, normals drawn, walls shown.
  *
  *   scene_demo [--n N] [--K KMAX] [--aspect AMAX] [--seed S] [--steps M]
- *              [--threads T] [--svg FILE]
+ *              [--threads T] [--contact depth|gp] [--svg FILE]
+ *
+ * The contact is the common normal (EGG_LEVEL_DEPTH, egg_penetration_query)
+ * unless --contact gp asks for the paper's GP contact (EGG_LEVEL_CONTACT): a
+ * force along the common normal is the gradient of kn depth^2 / 2, so an
+ * elastic collision keeps its energy; the GP force does work over a
+ * collision (README, "Which contact to use").
  *
  * Copy from here: every call checks its status. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime */
@@ -23,7 +29,7 @@
 #define PI 3.14159265358979323846
 
 typedef struct settings {
-    int n, steps, threads;
+    int n, steps, threads, level; /* level: EGG_LEVEL_DEPTH or EGG_LEVEL_CONTACT */
     double kmax, amax;
     unsigned long seed;
     const char *svg;
@@ -74,6 +80,8 @@ static int parse(int argc, char **argv, settings *s) {
         else if (!strcmp(argv[i], "--steps")) s->steps = atoi(v);
         else if (!strcmp(argv[i], "--threads")) s->threads = atoi(v);
         else if (!strcmp(argv[i], "--svg")) s->svg = v;
+        else if (!strcmp(argv[i], "--contact") && !strcmp(v, "depth")) s->level = EGG_LEVEL_DEPTH;
+        else if (!strcmp(argv[i], "--contact") && !strcmp(v, "gp")) s->level = EGG_LEVEL_CONTACT;
         else return 0;
         ++i;
     }
@@ -156,7 +164,7 @@ static void write_svg(const char *name, const egg_shape *shapes, const int *shap
 }
 
 int main(int argc, char **argv) {
-    settings set = {400, 4000, 1, 0.8, 2.5, 1, "scene.svg"};
+    settings set = {400, 4000, 1, EGG_LEVEL_DEPTH, 0.8, 2.5, 1, "scene.svg"};
     egg_shape shapes[NSHAPES];
     egg_metrics met;
     int *shape_of, k, step, npairs = 0, cap_pairs = 0, cap_contacts = 0, ncontacts = 0, nwall = 0, side, escaped = 0;
@@ -177,7 +185,7 @@ int main(int argc, char **argv) {
 
     if (!parse(argc, argv, &set)) {
         fprintf(stderr, "usage: scene_demo [--n N] [--K KMAX<1] [--aspect AMAX] [--seed S] [--steps M] "
-                        "[--threads T] [--svg FILE]\n");
+                        "[--threads T] [--contact depth|gp] [--svg FILE]\n");
         return 2;
     }
     seed0 = set.seed;
@@ -281,13 +289,13 @@ int main(int argc, char **argv) {
         /* all pair contacts at once */
         t0 = now();
         {
-            int st = egg_batch_contacts(set.n, shapes, NSHAPES, shape_of, q, pairs, npairs, EGG_LEVEL_CONTACT, NULL,
+            int st = egg_batch_contacts(set.n, shapes, NSHAPES, shape_of, q, pairs, npairs, set.level, NULL,
                                         set.threads, which, contacts, cap_contacts, &ncontacts, &stats);
             if (st == EGG_ERANGE) {
                 cap_contacts = ncontacts + ncontacts / 4 + 16;
                 contacts = (egg_contact *)grow(contacts, cap_contacts * sizeof(egg_contact));
                 which = (int *)grow(which, cap_contacts * sizeof(int));
-                st = egg_batch_contacts(set.n, shapes, NSHAPES, shape_of, q, pairs, npairs, EGG_LEVEL_CONTACT, NULL,
+                st = egg_batch_contacts(set.n, shapes, NSHAPES, shape_of, q, pairs, npairs, set.level, NULL,
                                         set.threads, which, contacts, cap_contacts, &ncontacts, &stats);
             }
             check(st, "egg_batch_contacts");
@@ -352,6 +360,9 @@ int main(int argc, char **argv) {
     iters = stats.pairs > stats.rejected ? stats.iterations / (stats.pairs - stats.rejected) : 0.0;
     printf("eggcontact %s scene demo: %d eggs (K up to %.2f, a/b up to %.2f, seed %lu), %d DEM steps\n",
            egg_version_string(), set.n, set.kmax, set.amax, seed0, set.steps);
+    printf("  contact                  %s\n", set.level == EGG_LEVEL_DEPTH
+                                                 ? "depth (the common normal, egg_penetration_query; --contact gp: the paper's)"
+                                                 : "gp (the paper's GP contact, egg_contact_query; its force does work)");
     printf("  box                      %.2f wide; kinetic energy %.3g, %.2g of its peak\n", width, kinetic,
            peak > 0.0 ? kinetic / peak : 0.0);
     printf("  neighbour list           %d candidate pairs (margin %.3f), rebuilt %ld times\n", npairs, margin,

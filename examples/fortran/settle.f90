@@ -1,7 +1,9 @@
 ! settle: a few hundred polydisperse eggs settle under gravity in a box with
 ! walls, written the way legacy DEM codes are (fixed-size arrays, an explicit
 ! time loop, a linear spring-dashpot with Coulomb friction in PAIRFORCE, a
-! fixed-form file).  It calls egg_precheck, egg_contact_query and
+! fixed-form file).  It calls egg_precheck, egg_penetration_query (the
+! common normal: a force along it keeps the energy of an elastic collision;
+! `settle gp` takes the paper's GP contact, egg_contact_query, instead) and
 ! egg_wall_query, prints the porosity, the mean coordination number and the
 ! contacts detected per second, and stops with status 1 if the run is not
 ! physical (energy that does not decay, overlaps beyond a few percent of the
@@ -26,7 +28,14 @@ program settle
   double precision :: ovmax_run, ovmax_end, ovrel, area_sum, htop, porosity, coord
   double precision :: tcpu0, tcpu1, tdetect, seed
   integer :: i, j, k, st, istep, nstep, ncont, nquery, ntouch, ncol, s
-  logical :: bad
+  logical :: bad, gp
+  character(len=16) :: arg
+
+  ! the contact: the common normal unless the command line says gp
+  arg = ''
+  if (command_argument_count() >= 1) call get_command_argument(1, arg)
+  gp = arg == 'gp'
+  if (.not. gp .and. arg /= '' .and. arg /= 'depth') call fail('usage: settle [depth|gp]')
 
   ! six shapes: three sizes, two off-centre parameters, a/b = 1.5
   do s = 1, NSHAPE
@@ -82,9 +91,13 @@ program settle
     do i = 1, N - 1
       do j = i + 1, N
         if (egg_precheck(shapes(ishape(i)), q(i), shapes(ishape(j)), q(j)) == 0) cycle
-        st = egg_contact_query(shapes(ishape(i)), q(i), shapes(ishape(j)), q(j), out=c)
+        if (gp) then
+          st = egg_contact_query(shapes(ishape(i)), q(i), shapes(ishape(j)), q(j), out=c)
+        else
+          st = egg_penetration_query(shapes(ishape(i)), q(i), shapes(ishape(j)), q(j), out=c)
+        end if
         nquery = nquery + 1
-        if (st /= EGG_OK) call fail('egg_contact_query: '//egg_strerror(st))
+        if (st /= EGG_OK) call fail('contact query: '//egg_strerror(st))
         if (c%touching == 0) cycle
         ntouch = ntouch + 1
         ncont = ncont + 1
@@ -139,6 +152,11 @@ program settle
   porosity = 1d0 - area_sum / (WIDTH * htop)
   coord = 2d0 * ncont / N
   print '(a,i0,a,i0,a,f6.3,a)', 'settle: ', N, ' eggs, ', nstep, ' steps of ', dt * 1d3, ' ms'
+  if (gp) then
+    print '(a)', '  contact                         gp (the paper''s GP contact, egg_contact_query)'
+  else
+    print '(a)', '  contact                         depth (the common normal, egg_penetration_query)'
+  end if
   print '(a,f7.4)', '  porosity                        ', porosity
   print '(a,f7.3)', '  mean coordination number        ', coord
   print '(a,es10.3,a,i0,a)', '  contacts detected per second    ', ntouch / max(tdetect, 1d-9), &
