@@ -6,12 +6,30 @@ if(BUILD_TESTING)
   add_test(NAME bench_quick COMMAND egg_bench --quick)
 endif()
 
+# Binary collisions with the host's force law (liggghts/force_law.hpp, which
+# needs no LIGGGHTS): energy after / before, GP against the depth.
+# (collide.cpp: one collision, for this tool and the energy column of egg_tradeoff)
+add_library(egg_collide STATIC collide.cpp)
+set_target_properties(egg_collide PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(egg_collide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/liggghts)
+target_compile_options(egg_collide PRIVATE -Wall -Wextra)
+target_link_libraries(egg_collide PUBLIC eggcontact_static m)
+add_executable(egg_collisions collisions.cpp)
+set_target_properties(egg_collisions PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(egg_collisions PRIVATE ${PROJECT_SOURCE_DIR}/liggghts)
+target_compile_options(egg_collisions PRIVATE -Wall -Wextra)
+target_link_libraries(egg_collisions PRIVATE egg_collide)
+if(BUILD_TESTING)
+  # the default contact keeps the energy of elastic collisions
+  add_test(NAME binary_collisions COMMAND egg_collisions --check)
+endif()
+
 # The speed-accuracy trade against the alternatives (issue: the benchmark):
 # libccd (Debian libccd-dev) for the MPR and GJK+EPA comparators when found.
 find_package(ccd QUIET)
 add_executable(egg_tradeoff tradeoff.c ${PROJECT_SOURCE_DIR}/tests/reference.c)
 target_include_directories(egg_tradeoff PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(egg_tradeoff PRIVATE eggcontact_static m)
+target_link_libraries(egg_tradeoff PRIVATE egg_collide eggcontact_static m)
 # (the flags, for the report)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bench_flags.h
@@ -25,14 +43,3 @@ if(BUILD_TESTING)
   add_test(NAME tradeoff_quick COMMAND egg_tradeoff --quick --csv tradeoff_quick.csv --svg tradeoff_quick.svg)
 endif()
 
-# Binary collisions with the host's force law (liggghts/force_law.hpp, which
-# needs no LIGGGHTS): energy after / before, GP against the depth.
-add_executable(egg_collisions collisions.cpp)
-set_target_properties(egg_collisions PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_include_directories(egg_collisions PRIVATE ${PROJECT_SOURCE_DIR}/liggghts)
-target_compile_options(egg_collisions PRIVATE -Wall -Wextra)
-target_link_libraries(egg_collisions PRIVATE eggcontact_static m)
-if(BUILD_TESTING)
-  # the default contact keeps the energy of elastic collisions
-  add_test(NAME binary_collisions COMMAND egg_collisions --check)
-endif()

@@ -4,49 +4,31 @@
 //   egg_collisions --check              the CTest check binary_collisions: the
 //                                       default contact (kDefaultContact)
 //
-// Two eggs at random angles approach at 1 (relative speed) along x with a
-// random offset across it, and collide; the force is the LIGGGHTS host's
-// (liggghts/force_law.hpp: normal spring kn delta, dashpot gamman), normal
-// only (no friction: the elastic case is exact), integrated by velocity
-// Verlet as fix nve/egg does (a half kick, the drift of position and angle,
-// the force at the new poses, a half kick).  A collision ends when the
-// bounding circles are apart again; its energy ratio is the kinetic energy
-// (translation and rotation) after over before.  kn puts a head-on overlap
-// at 2% of the smaller b; dt is the head-on contact time pi sqrt(m/kn)
-// divided by the steps per contact asked for.  Elastic (e = 1) and with a
-// restitution coefficient of 0.5 (the dashpot that gives two circles
-// meeting head-on e = 0.5), with the GP contact and the depth, at two time
-// steps.  The angular momentum about the origin is kept by the force law
-// for any contact (both bodies take the force at one point); the table
-// shows it is, to rounding.
+// Each collision is collide.h's: two eggs at random angles and a random
+// offset, the host's force law (normal spring and dashpot, no friction: the
+// elastic case is exact) and fix nve/egg's velocity Verlet; its energy ratio
+// is the kinetic energy (translation and rotation) after over before.
+// Elastic (e = 1) and with a restitution coefficient of 0.5, with the GP
+// contact and the depth, at two time steps (50 and 200 steps per head-on
+// contact: the part of the error that shrinks with dt is the integration's).
+// The angular momentum about the origin is kept by the force law for any
+// contact (both bodies take the force at one point); the table shows it is,
+// to rounding.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "collide.h"
 #include "eggcontact.h"
 #include "force_law.hpp"
 
-using egg_host::Body;
 using egg_host::ContactDefinition;
-using egg_host::ForceLaw;
 
 namespace {
-
-struct Rng {  // splitmix64: the same collisions everywhere
-    uint64_t s;
-    double uniform()
-    {
-        uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-    }
-};
 
 struct Shape {
     double a, b, K;
@@ -67,184 +49,28 @@ const ShapePair kPairs[] = {
     {"K = 0.95 / ellipse 3", {1.0, 0.7, 0.95}, {1.5, 0.5, 0.0}},
 };
 
-struct Particle {
-    egg_shape shape;
-    double m, I;
-    Body body;
-    double theta;
-    double f[2], torque;
-};
-
-struct Outcome {
-    bool touched = false, finished = false;
-    double ratio = 0.0;          // kinetic energy after / before
-    double momentum = 0.0;       // |L after - L before| / (m v0 (R1 + R2)): rounding
-    int contact_steps = 0;       // steps in contact
-    int status = EGG_OK;
-};
-
-double kinetic(const Particle &p)
-{
-    return 0.5 * p.m * (p.body.v[0] * p.body.v[0] + p.body.v[1] * p.body.v[1]) + 0.5 * p.I * p.body.omega * p.body.omega;
-}
-
-double angular_momentum(const Particle &p)
-{
-    return p.m * (p.body.x[0] * p.body.v[1] - p.body.x[1] * p.body.v[0]) + p.I * p.body.omega;
-}
-
-// The force on both from their contact now; returns whether they touch.
-bool forces(Particle &p1, Particle &p2, ContactDefinition def, const ForceLaw &law, double meff, double dt,
-            int *status)
-{
-    p1.f[0] = p1.f[1] = p1.torque = 0.0;
-    p2.f[0] = p2.f[1] = p2.torque = 0.0;
-    const egg_pose q1 = {p1.body.x[0], p1.body.x[1], p1.theta};
-    const egg_pose q2 = {p2.body.x[0], p2.body.x[1], p2.theta};
-    if (!egg_precheck(&p1.shape, &q1, &p2.shape, &q2)) return false;
-    egg_contact c;
-    const int st = def == ContactDefinition::DEPTH ? egg_penetration_query(&p1.shape, &q1, &p2.shape, &q2, nullptr, &c)
-                                                   : egg_contact_query(&p1.shape, &q1, &p2.shape, &q2, nullptr, &c);
-    if (st != EGG_OK) *status = st;
-    if (!c.touching) return false;
-    const double en[2] = {-c.normal[0], -c.normal[1]};  // from egg 2 towards egg 1
-    double shear[2] = {0.0, 0.0};
-    const egg_host::PairForce pf =
-        egg_host::contact_force(law, en, c.point, c.overlap, p1.body, p2.body, meff, dt, shear, true);
-    p1.f[0] = pf.f[0];
-    p1.f[1] = pf.f[1];
-    p1.torque = pf.torque_i;
-    p2.f[0] = -pf.f[0];
-    p2.f[1] = -pf.f[1];
-    p2.torque = pf.torque_j;
-    return true;
-}
-
-void kick(Particle &p, double half)
-{
-    p.body.v[0] += half * p.f[0] / p.m;
-    p.body.v[1] += half * p.f[1] / p.m;
-    p.body.omega += half * p.torque / p.I;
-}
-
-void drift(Particle &p, double dt)
-{
-    p.body.x[0] += dt * p.body.v[0];
-    p.body.x[1] += dt * p.body.v[1];
-    p.theta += dt * p.body.omega;
-}
-
 struct Setup {
     ShapePair pair;
     ContactDefinition def;
     double restitution;
-    double steps_per_contact;  // of the head-on contact time
-    double offset = -1.0;      // across the approach, in R1 + R2; < 0: random in (-1, 1)
+    double steps_per_contact;
+    double offset;  // < 0: random
 };
 
-// Free flight before and after the contact is drift alone: the start is put
-// just before the first touch, and after the contact the time goes on in
-// strides of this many steps (a contact lasts 50 or more, so none is missed
-// but a graze whose force does nothing).
-constexpr int kFreeStride = 8;
-
-// Where egg 2, coming in along -x at the offset, first touches egg 1 (at
-// rest relative to it, neither turning before the contact), less 1% of the
-// smaller half-axis; `along` if it never does.
-double first_touch(const Particle p[2], double offset, double along, double bmin)
+int library_query(void *ctx, const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+                  egg_contact *out)
 {
-    const egg_pose q1 = {p[0].body.x[0], p[0].body.x[1], p[0].theta};
-    auto touches = [&](double x) {
-        const egg_pose q2 = {x, offset, p[1].theta};
-        int t = 0;
-        egg_touching(&p[0].shape, &q1, &p[1].shape, &q2, nullptr, &t);
-        return t != 0;
-    };
-    const double stride = 0.05 * bmin;
-    for (double x = along; x > -along; x -= stride)
-        if (touches(x)) {
-            double lo = x, hi = x + stride;  // touching at lo, not at hi
-            for (int k = 0; k < 20; k++) {
-                const double mid = 0.5 * (lo + hi);
-                (touches(mid) ? lo : hi) = mid;
-            }
-            return std::min(along, hi + 0.01 * bmin);
-        }
-    return along;
+    return *static_cast<const ContactDefinition *>(ctx) == ContactDefinition::DEPTH
+               ? egg_penetration_query(s1, q1, s2, q2, nullptr, out)
+               : egg_contact_query(s1, q1, s2, q2, nullptr, out);
 }
 
-// One collision from a random start.
-Outcome collide(const Setup &set, Rng &rng)
+collide_outcome collide_once(const Setup &set, unsigned long long *seed)
 {
-    Particle p[2];
-    const Shape *sh[2] = {&set.pair.s1, &set.pair.s2};
-    for (int k = 0; k < 2; k++) {
-        egg_shape_init(&p[k].shape, sh[k]->a, sh[k]->b, sh[k]->K);
-        egg_metrics met;
-        egg_shape_metrics(&p[k].shape, &met);
-        p[k].m = met.area;  // density 1
-        p[k].I = met.J;
-        p[k].theta = 2.0 * M_PI * rng.uniform();
-    }
-    const double meff = p[0].m * p[1].m / (p[0].m + p[1].m);
-    const double bmin = std::min(std::min(sh[0]->a, sh[0]->b), std::min(sh[1]->a, sh[1]->b));
-    const double v0 = 1.0;
-    ForceLaw law;
-    law.tangential = false;
-    law.kn = meff * v0 * v0 / (0.02 * bmin * 0.02 * bmin);
-    const double omega0 = std::sqrt(law.kn / meff);
-    const double log_e = std::log(set.restitution);
-    law.gamman = 2.0 * omega0 * (-log_e / std::sqrt(M_PI * M_PI + log_e * log_e));  // 2 zeta omega0
-    const double dt = M_PI / omega0 / set.steps_per_contact;
-    // egg 2 starts where its bounding circle just clears egg 1's, offset
-    // across the line of approach by up to the sum of the radii
-    const double reach = p[0].shape.rbound + p[1].shape.rbound;
-    const double offset = reach * (set.offset >= 0.0 ? set.offset : 2.0 * rng.uniform() - 1.0);
-    const double along = std::sqrt(reach * reach - offset * offset) + 1e-3 * bmin;
-    // the mass centre at rest: m1 v1 + m2 v2 = 0, v1 - v2 = v0
-    p[0].body = {{0.0, 0.0}, {v0 * p[1].m / (p[0].m + p[1].m), 0.0}, 0.0};
-    p[1].body = {{along, offset}, {-v0 * p[0].m / (p[0].m + p[1].m), 0.0}, 0.0};
-    p[1].body.x[0] = first_touch(p, offset, along, bmin);
-
-    Outcome out;
-    const double e0 = kinetic(p[0]) + kinetic(p[1]);
-    const double l0 = angular_momentum(p[0]) + angular_momentum(p[1]);
-    bool touching = forces(p[0], p[1], set.def, law, meff, dt, &out.status);
-    // long enough to cross each other's bounding circles twice over
-    const long max_steps = static_cast<long>(8.0 * reach / v0 / dt) + 100;
-    for (long step = 0; step < max_steps; step++) {
-        if (out.touched && !touching) {
-            // in free flight (no force) a stride of kFreeStride steps is the
-            // same drift; back to single steps where it would touch
-            const Particle saved[2] = {p[0], p[1]};
-            for (Particle &q : p) drift(q, kFreeStride * dt);
-            const egg_pose q1 = {p[0].body.x[0], p[0].body.x[1], p[0].theta};
-            const egg_pose q2 = {p[1].body.x[0], p[1].body.x[1], p[1].theta};
-            int again = 0;
-            if (!egg_precheck(&p[0].shape, &q1, &p[1].shape, &q2)) {
-                out.finished = true;
-                break;
-            }
-            egg_touching(&p[0].shape, &q1, &p[1].shape, &q2, nullptr, &again);
-            if (!again) {
-                step += kFreeStride - 1;
-                continue;
-            }
-            p[0] = saved[0];
-            p[1] = saved[1];
-        }
-        for (Particle &q : p) kick(q, 0.5 * dt);
-        for (Particle &q : p) drift(q, dt);
-        touching = forces(p[0], p[1], set.def, law, meff, dt, &out.status);
-        for (Particle &q : p) kick(q, 0.5 * dt);
-        if (touching) {
-            out.touched = true;
-            out.contact_steps++;
-        }
-    }
-    out.ratio = (kinetic(p[0]) + kinetic(p[1])) / e0;
-    out.momentum = std::fabs(angular_momentum(p[0]) + angular_momentum(p[1]) - l0) / (meff * v0 * reach);
-    return out;
+    const collide_setup cs = {set.pair.s1.a, set.pair.s1.b, set.pair.s1.K, set.pair.s2.a, set.pair.s2.b,
+                              set.pair.s2.K, set.restitution, set.steps_per_contact, set.offset};
+    ContactDefinition def = set.def;
+    return collide(&cs, library_query, &def, seed);
 }
 
 struct Row {
@@ -267,12 +93,11 @@ struct Row {
 };
 
 // n touching collisions of one setup (a miss is drawn again)
-Row run(const Setup &set, int n, uint64_t seed)
+Row run(const Setup &set, int n, unsigned long long seed)
 {
-    Rng rng = {seed};
     Row row;
     for (int tries = 0; row.collisions < n && tries < 20 * n; tries++) {
-        const Outcome o = collide(set, rng);
+        const collide_outcome o = collide_once(set, &seed);
         if (!o.touched) continue;
         row.collisions++;
         if (o.status != EGG_OK) row.failed++;
@@ -326,8 +151,8 @@ int check()
     // restitution: two circles meeting head-on keep e^2 of the energy
     {
         Setup set = {kPairs[0], egg_host::kDefaultContact, 0.5, 100.0, 0.0};
-        Rng rng = {7};
-        const Outcome o = collide(set, rng);
+        unsigned long long seed = 7;
+        const collide_outcome o = collide_once(set, &seed);
         const bool ok = o.finished && std::fabs(o.ratio - 0.25) < 1e-3;
         std::printf("%s circles head-on, e = 0.5: E1/E0 = %.5f (e^2 = 0.25, within 1e-3)\n", ok ? "ok:  " : "FAIL:",
                     o.ratio);
@@ -342,7 +167,7 @@ int check()
 int main(int argc, char **argv)
 {
     int n = 1000;
-    uint64_t seed = 2026;
+    unsigned long long seed = 2026;
     for (int i = 1; i < argc; i++) {
         if (std::strcmp(argv[i], "--check") == 0) return check();
         if (std::strcmp(argv[i], "--n") == 0 && i + 1 < argc) n = std::atoi(argv[++i]);

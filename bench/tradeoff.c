@@ -33,6 +33,7 @@
 #include <time.h>
 
 #include "bench_flags.h"
+#include "collide.h"
 #include "eggcontact.h"
 #include "pairs.h"
 #include "polygon.h"
@@ -407,6 +408,73 @@ static result measure(const method *m, const pair *p, int n, answer *ans, double
     return r;
 }
 
+/* ---- energy: elastic binary collisions with each method's contact ---- */
+
+/* collide.h's collision (the host's force law, fix nve/egg's integrator)
+   with a method's answer as the contact: the pair slot holds the shapes (and
+   the ellipse and poly-ellipse made from them), the callback the poses */
+typedef struct energy_ctx {
+    const method *m;
+    pair *slot;
+} energy_ctx;
+
+static int method_query(void *ctx, const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+                        egg_contact *out) {
+    energy_ctx *e = (energy_ctx *)ctx;
+    answer a;
+    int st;
+    (void)s1;
+    (void)s2;
+    e->slot->q1 = *q1;
+    e->slot->q2 = *q2;
+    memset(&a, 0, sizeof a);
+    st = e->m->run(e->m, e->slot, &a);
+    memset(out, 0, sizeof *out);
+    out->touching = a.touching;
+    out->overlap = a.overlap;
+    out->point[0] = a.point[0];
+    out->point[1] = a.point[1];
+    out->normal[0] = a.normal[0];
+    out->normal[1] = a.normal[1];
+    return st;
+}
+
+/* |E1/E0 - 1| of n elastic collisions of one shape set (both eggs of its
+   shape; the mix: a/b = 2, K = 0.6 against a/b = 1.3, K = 0.2 at 0.7 the
+   size), 100 steps per head-on contact, into err[0 .. n) */
+static void collision_energy(const method *m, const shape_set *set, pair *slot, int n, double *err) {
+    collide_setup cs;
+    energy_ctx ctx;
+    unsigned long long seed = 4242;
+    int i, tries;
+    const double ab1 = set->ab == 0.0 ? 2.0 : set->ab, K1 = set->ab == 0.0 ? 0.6 : set->K;
+    const double ab2 = set->ab == 0.0 ? 1.3 : set->ab, K2 = set->ab == 0.0 ? 0.2 : set->K;
+    const double size2 = set->ab == 0.0 ? 0.7 : 1.0;
+    cs.a1 = sqrt(ab1);
+    cs.b1 = 1.0 / sqrt(ab1);
+    cs.K1 = K1;
+    cs.a2 = size2 * sqrt(ab2);
+    cs.b2 = size2 / sqrt(ab2);
+    cs.K2 = K2;
+    cs.restitution = 1.0;
+    cs.steps_per_contact = 100.0;
+    cs.offset = -1.0;
+    egg_shape_init(&slot->s1, cs.a1, cs.b1, cs.K1);
+    egg_shape_init(&slot->s2, cs.a2, cs.b2, cs.K2);
+    egg_shape_init(&ellipse1[0], cs.a1, cs.b1, 0.0);
+    egg_shape_init(&ellipse2[0], cs.a2, cs.b2, 0.0);
+    make_poly(&slot->s1, &poly1[0]);
+    make_poly(&slot->s2, &poly2[0]);
+    ctx.m = m;
+    ctx.slot = slot;
+    for (i = 0, tries = 0; i < n && tries < 20 * n; ++tries) {
+        const collide_outcome o = collide(&cs, method_query, &ctx, &seed);
+        if (!o.touched) continue; /* (a miss: drawn again) */
+        err[i++] = o.finished ? fabs(o.ratio - 1.0) : INFINITY;
+    }
+    for (; i < n; ++i) err[i] = INFINITY; /* (a method that never touched) */
+}
+
 /* ---- the run ---- */
 
 static method methods[32];
@@ -463,12 +531,21 @@ int main(int argc, char **argv) {
         answer *ans = (answer *)malloc((size_t)n * sizeof *ans);
         double *scratch = (double *)malloc(5 * (size_t)n * sizeof(double));
         static result res[NSETS][NREGIMES][32];
+        static double energy_med[NSETS][32], energy_max[NSETS][32]; /* |E1/E0 - 1| */
+        const int n_energy = quick ? 2 : 20;
         FILE *csv = csv_name ? fopen(csv_name, "w") : NULL;
         ellipse1 = (egg_shape *)malloc((size_t)n * sizeof(egg_shape));
         ellipse2 = (egg_shape *)malloc((size_t)n * sizeof(egg_shape));
         poly1 = (poly *)malloc((size_t)n * sizeof(poly));
         poly2 = (poly *)malloc((size_t)n * sizeof(poly));
         pair_base = p;
+        /* the energy of elastic collisions, each method's contact as the force's */
+        for (k = 3; k < nmethods; ++k)
+            for (s = 0; s < NSETS; ++s) {
+                collision_energy(&methods[k], &sets[s], p, n_energy, scratch);
+                energy_med[s][k] = median(scratch, n_energy);
+                energy_max[s][k] = scratch[n_energy - 1];
+            }
         printf("eggcontact %s speed-accuracy benchmark%s: %d pairs per shape and regime, median of %d runs\n",
                egg_version_string(), quick ? " (quick)" : "", n, REPS);
         printf("compiler: %s, built with %s\n", __VERSION__, EGG_BENCH_FLAGS);
@@ -485,7 +562,7 @@ int main(int argc, char **argv) {
         if (csv)
             fprintf(csv, "shape,regime,method,definition,ns,ratio_to_default,iters_mean,iters_max,overlap_err_median,"
                          "overlap_err_max,point_err_median,point_err_max,normal_err_median,normal_err_max,wrong_touching,"
-                         "false_positive_rate,gp_gap_median\n");
+                         "false_positive_rate,gp_gap_median,energy_err_median,energy_err_max\n");
         for (s = 0; s < NSETS; ++s)
             for (reg = 0; reg < NREGIMES; ++reg) {
                 make_pairs(p, n, &sets[s], reg, 7000 + 10 * s + reg);
@@ -500,12 +577,15 @@ int main(int argc, char **argv) {
                 if (csv)
                     for (k = 0; k < nmethods; ++k) {
                         const result *r = &res[s][reg][k];
-                        fprintf(csv, "%s,%s,%s,%s,%.2f,%.3f,%.2f,%.0f,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%d,%.3f,%.3g\n",
+                        char energy[64] = ",";
+                        if (reg == LIGHT && k >= 3)
+                            snprintf(energy, sizeof energy, "%.3g,%.3g", energy_med[s][k], energy_max[s][k]);
+                        fprintf(csv, "%s,%s,%s,%s,%.2f,%.3f,%.2f,%.0f,%.3g,%.3g,%.3g,%.3g,%.3g,%.3g,%d,%.3f,%.3g,%s\n",
                                 sets[s].name, regime_names[reg], methods[k].name,
                                 methods[k].definition == DEF_GP ? "GP" : methods[k].definition == DEF_DEPTH ? "depth" : "-",
                                 r->ns, r->ns / res[s][reg][default_method].ns, r->iters_mean, r->iters_max, r->ov_med,
                                 r->ov_max, r->pt_med, r->pt_max, r->ang_med, r->ang_max, r->wrong,
-                                r->negatives ? (double)r->false_pos / r->negatives : 0.0, r->gp_gap_med);
+                                r->negatives ? (double)r->false_pos / r->negatives : 0.0, r->gp_gap_med, energy);
                     }
             }
         if (csv) fclose(csv);
@@ -533,6 +613,24 @@ int main(int argc, char **argv) {
                "against the egg's GP contact.  The true depth, (c) and (d) measure the minimum translation distance,\n"
                "not the GP overlap: their errors are against the true depth (egg_penetration_query); their distance\n"
                "from the GP overlap is in the summary.\n");
+
+        /* the energy column: what a DEM user pays for a contact */
+        printf("\nenergy of elastic binary collisions with each method's contact as the force's (bench/collide.h: the\n"
+               "host's force law, 100 steps per head-on contact, %d per shape): |E1/E0 - 1|, median over the egg shapes of\n"
+               "each shape's median, and the worst; ns per light query as a ratio to Newton default (median over them)\n",
+               n_energy);
+        printf("  %-26s %-5s %10s %10s %8s\n", "method", "def.", "median", "worst", "ratio");
+        for (k = 3; k < nmethods; ++k) {
+            double med[NSETS], ratio[NSETS], worst = 0.0;
+            int c = 0;
+            for (s = 2; s < NSETS; ++s) {
+                med[c] = energy_med[s][k];
+                ratio[c++] = res[s][LIGHT][k].ns / res[s][LIGHT][default_method].ns;
+                worst = fmax(worst, energy_max[s][k]);
+            }
+            printf("  %-26s %-5s %10.2g %10.2g %8.2f\n", methods[k].name,
+                   methods[k].definition == DEF_GP ? "GP" : "depth", median(med, c), worst, median(ratio, c));
+        }
 
         /* the pre-checks: cost and false positives (pairs passed that do not touch) */
         printf("\npre-checks (all shapes, near misses and far apart):\n");
@@ -647,7 +745,7 @@ int main(int argc, char **argv) {
                 if (csv_name) {
                     FILE *c2 = fopen(csv_name, "a");
                     if (c2) {
-                        fprintf(c2, "%s,light,egg_wall_query,wall,%.2f,,,,%.3g,%.3g,,,,,0,,\n", sets[s].name, tm, em, err[n - 1]);
+                        fprintf(c2, "%s,light,egg_wall_query,wall,%.2f,,,,%.3g,%.3g,,,,,0,,,,\n", sets[s].name, tm, em, err[n - 1]);
                         fclose(c2);
                     }
                 }
