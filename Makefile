@@ -6,7 +6,10 @@
 #   make bench     the benchmarks: every call's cost, scenes, the GP contact against
 #                  the true depth, and the speed-accuracy trade against the alternatives
 #                  (tables, build/*.csv and build/*.svg)
-#   make host-bench  the LIGGGHTS host's scaling (1e4, 1e5 eggs; 1, 2 ranks)
+#   make host-bench  the LIGGGHTS host's scaling (1e4, 1e5 eggs; 1, 2 ranks; both contacts)
+#   make energy    the energy checks DEM codes are verified by: binary collisions
+#                  (GP and the depth, e = 1 and 0.5, two time steps) and the
+#                  elastic gas in the LIGGGHTS host, by shape set (tables)
 #   make lib       static and shared library with only a compiler, GSL and make
 #   make examples  the C examples, against the plain-make library
 #   make host      the LIGGGHTS host (liggghts-egg, egg-svg) without CMake
@@ -77,7 +80,7 @@ FORTRAN_LIBRARIES := $(FORTRAN_STATIC) $(FORTRAN_SHARED)
 FORTRAN_EXAMPLES := $(BUILD)/examples/settle
 endif
 
-.PHONY: all lib examples host demo host-demo host-bench test bench install clean deps sanitize fuzz
+.PHONY: all lib examples host demo host-demo host-bench energy test bench install clean deps sanitize fuzz
 .DELETE_ON_ERROR:
 
 all: lib
@@ -166,6 +169,13 @@ host-bench: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(CMAKE_BUILD) -j 2 --target liggghts-egg
 	sh liggghts/host-bench $(CMAKE_BUILD)
+
+# binary collisions (bench/collisions.cpp) and the elastic gas (bench/gas-energy)
+energy: deps
+	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(CMAKE_BUILD) -j 2 --target egg_collisions liggghts-egg
+	$(CMAKE_BUILD)/bench/egg_collisions
+	sh bench/gas-energy $(CMAKE_BUILD)/liggghts/liggghts-egg $(CMAKE_BUILD)/gas-energy
 
 test: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
