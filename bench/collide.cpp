@@ -12,7 +12,7 @@ namespace {
 using egg_host::Body;
 using egg_host::ForceLaw;
 
-double uniform(unsigned long long *s)  // splitmix64: the same collisions everywhere
+double uniform(unsigned long long *s)  // splitmix64: the same draws everywhere
 {
     unsigned long long z = (*s += 0x9E3779B97F4A7C15ull);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -118,6 +118,8 @@ double first_touch(const Particle p[2], double offset, double along, double bmin
 }
 
 }  // namespace
+
+extern "C" double collide_uniform(unsigned long long *seed) { return uniform(seed); }
 
 extern "C" collide_outcome collide(const collide_setup *set, collide_query query, void *ctx, unsigned long long *seed)
 {

@@ -41,7 +41,10 @@ typedef struct collide_outcome {
     double momentum;       /* |L after - L before| / (m v (R1 + R2)), L about the origin */
 } collide_outcome;
 
-/* One collision; *seed (splitmix64) draws the angles and the offset. */
+/* A uniform draw in [0, 1) (splitmix64), the one collide uses. */
+double collide_uniform(unsigned long long *seed);
+
+/* One collision; *seed draws the angles and the offset. */
 collide_outcome collide(const collide_setup *setup, collide_query query, void *ctx, unsigned long long *seed);
 
 #ifdef __cplusplus

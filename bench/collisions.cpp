@@ -125,9 +125,70 @@ void print_row(const Setup &set, const Row &row)
                 row.unfinished ? " (unfinished: " : "", row.unfinished ? (std::to_string(row.unfinished) + ")").c_str() : "");
 }
 
+// Is the force a gradient?  For a spring kn delta along n (from egg 1 to
+// egg 2) at the point c to conserve energy, kn delta^2 / 2 must be its
+// potential: moving egg 2 must change delta by -n dx, and turning it by
+// -((c - x2) x n) dtheta.  Central differences (steps of 1e-7 of the size)
+// at light overlaps (1e-3 to 1e-2 of the smaller b), against the contact's
+// own normal and lever arm: the angle between -grad delta and n, and the
+// turning term's error relative to |c - x2|.
+struct Gradient {
+    std::vector<double> angle, turn;
+};
+
+Gradient gradient_check(const ShapePair &pair, ContactDefinition def, int n, unsigned long long seed)
+{
+    egg_shape s1, s2;
+    egg_shape_init(&s1, pair.s1.a, pair.s1.b, pair.s1.K);
+    egg_shape_init(&s2, pair.s2.a, pair.s2.b, pair.s2.K);
+    const double bmin = std::min(std::min(s1.a, s1.b), std::min(s2.a, s2.b));
+    const double size = std::max(s1.rbound, s2.rbound);
+    auto depth = [&](const egg_pose &q1, const egg_pose &q2, egg_contact *c) {
+        library_query(&def, &s1, &q1, &s2, &q2, c);
+        return c->touching ? c->overlap : 0.0;
+    };
+    Gradient g;
+    while (static_cast<int>(g.angle.size()) < n) {
+        const egg_pose q1 = {0.0, 0.0, 2.0 * M_PI * collide_uniform(&seed)};
+        const double phi = 2.0 * M_PI * collide_uniform(&seed), theta2 = 2.0 * M_PI * collide_uniform(&seed);
+        const double ux = std::cos(phi), uy = std::sin(phi);
+        double lo = 0.0, hi = s1.rbound + s2.rbound;  // touching at lo, apart at hi
+        for (int k = 0; k < 60; k++) {
+            const double mid = 0.5 * (lo + hi);
+            const egg_pose q2 = {mid * ux, mid * uy, theta2};
+            int t = 0;
+            egg_touching(&s1, &q1, &s2, &q2, nullptr, &t);
+            (t ? lo : hi) = mid;
+        }
+        const double push = bmin * std::pow(10.0, -3.0 + collide_uniform(&seed));
+        const egg_pose q2 = {(lo - push) * ux, (lo - push) * uy, theta2};
+        egg_contact c, cp, cm;
+        if (depth(q1, q2, &c) <= 0.0) continue;
+        const double h = 1e-7 * size;
+        double grad[3];
+        for (int k = 0; k < 3; k++) {
+            egg_pose plus = q2, minus = q2;
+            double *vp = k == 0 ? &plus.x : k == 1 ? &plus.y : &plus.theta;
+            double *vm = k == 0 ? &minus.x : k == 1 ? &minus.y : &minus.theta;
+            const double step = k == 2 ? h / size : h;
+            *vp += step;
+            *vm -= step;
+            grad[k] = (depth(q1, plus, &cp) - depth(q1, minus, &cm)) / (2.0 * step);
+        }
+        const double dot = -(grad[0] * c.normal[0] + grad[1] * c.normal[1]);
+        const double cross = -(grad[0] * c.normal[1] - grad[1] * c.normal[0]);
+        g.angle.push_back(std::fabs(std::atan2(cross, dot)));
+        const double rx = c.point[0] - q2.x, ry = c.point[1] - q2.y;
+        const double arm = rx * c.normal[1] - ry * c.normal[0];  // (c - x2) x n
+        g.turn.push_back(std::fabs(grad[2] + arm) / std::hypot(rx, ry));
+    }
+    return g;
+}
+
 // The check: the default contact keeps the energy of elastic collisions to
 // 1e-3 at 100 steps per head-on contact (50 or more in every collision),
-// and two circles meeting head-on with e = 0.5 keep e^2 of it.
+// its spring energy is its force's potential, and two circles meeting
+// head-on with e = 0.5 keep e^2 of the energy.
 int check()
 {
     const int n = 200;
@@ -148,6 +209,17 @@ int check()
                     row.failed);
         failures += !ok;
     }
+    // why: the contact's spring energy is the force's potential
+    for (const ShapePair &pair : kPairs) {
+        const Gradient g = gradient_check(pair, egg_host::kDefaultContact, 50, 99);
+        const double angle = *std::max_element(g.angle.begin(), g.angle.end());
+        const double turn = *std::max_element(g.turn.begin(), g.turn.end());
+        const bool ok = angle < 1e-6 && turn < 1e-6;
+        std::printf("%s %-22s kn delta^2 / 2 is the force's potential: -grad delta against the normal %.1e rad, the "
+                    "turning term %.1e (each below 1e-6, 50 light overlaps)\n",
+                    ok ? "ok:  " : "FAIL:", pair.name, angle, turn);
+        failures += !ok;
+    }
     // restitution: two circles meeting head-on keep e^2 of the energy
     {
         Setup set = {kPairs[0], egg_host::kDefaultContact, 0.5, 100.0, 0.0};
@@ -158,7 +230,7 @@ int check()
                     o.ratio);
         failures += !ok;
     }
-    std::printf("%d passed, %d failed\n", static_cast<int>(sizeof kPairs / sizeof kPairs[0]) + 1 - failures, failures);
+    std::printf("%d passed, %d failed\n", 2 * static_cast<int>(sizeof kPairs / sizeof kPairs[0]) + 1 - failures, failures);
     return failures ? 1 : 0;
 }
 
@@ -192,5 +264,19 @@ int main(int argc, char **argv)
                     const Setup set = {pair, def, e, steps, -1.0};
                     print_row(set, run(set, n, seed));
                 }
+    const int ng = std::max(1, n / 5);
+    std::printf("\nis the force a gradient?  %d light overlaps per row (1e-3 to 1e-2 of the smaller b): the angle between\n"
+                "-grad delta (moving egg 2) and the contact normal, rad, and the error of d delta / d theta2 against\n"
+                "-(c - x2) x n over |c - x2|: median and worst (central differences of 1e-7 of the size: ~1e-7 is zero)\n\n",
+                ng);
+    std::printf("%-22s %-5s | %9s %9s | %9s %9s\n", "shapes", "cont.", "angle", "worst", "turning", "worst");
+    for (const ShapePair &pair : kPairs)
+        for (ContactDefinition def : {ContactDefinition::GP, ContactDefinition::DEPTH}) {
+            Gradient g = gradient_check(pair, def, ng, seed);
+            std::sort(g.angle.begin(), g.angle.end());
+            std::sort(g.turn.begin(), g.turn.end());
+            std::printf("%-22s %-5s | %9.2g %9.2g | %9.2g %9.2g\n", pair.name, name_of(def), g.angle[g.angle.size() / 2],
+                        g.angle.back(), g.turn[g.turn.size() / 2], g.turn.back());
+        }
     return 0;
 }
