@@ -6,7 +6,7 @@
 //                        forces and torques on snapshots
 //   host_check circles-run   the same, positions over a run without friction
 //   host_check ranks     (under mpirun -np 2) the same settling run on 2 ranks
-//                        and on 1 rank
+//                        and on 1 rank, with the default contact
 //   host_check library   the pair style's contacts and forces against
 //                        egg_batch_contacts over all pairs (contact gp) or
 //                        egg_penetration_query pair by pair (contact depth) and
@@ -250,8 +250,8 @@ void circles_run()
 // About 300 eggs of three shapes on a lattice, settling under gravity in a
 // box with walls.  The atoms are made one by one, so that their IDs (and the
 // types and angles that follow from the IDs) do not depend on the number of
-// ranks, as create_atoms on a region's IDs do.
-std::string settle_scene(const char *contact = "gp")
+// ranks, as create_atoms on a region's IDs do.  No contact: the default.
+std::string settle_scene(const char *contact = nullptr)
 {
     std::string in =
         "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary f f p\nnewton off\n"
@@ -267,7 +267,7 @@ std::string settle_scene(const char *contact = "gp")
         }
     return in +
            "variable kind atom 1+id-3*floor(id/3)\nset group all type v_kind\n"
-           "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5 contact " + contact + "\n"
+           "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5" + (contact ? std::string(" contact ") + contact : "") + "\n"
            "pair_coeff 1 1 0.0010 0.0007 0.30\npair_coeff 2 2 0.0011 0.0005 0.00\npair_coeff 3 3 0.0009 0.0007 0.80\n"
            "fix integrate all nve/egg density 2500\nfix walls all wall/egg xplane 0.0 0.05 yplane 0.0 NULL\n"
            "fix gravity all gravity 9.81 vector 0.0 -1.0 0.0\nfix plane all enforce2d\nrun 0\n"
