@@ -104,9 +104,11 @@ PairEgg *find_pair_egg(LAMMPS_NS::LAMMPS *lmp, const char *caller);
 // the partner's atom ID, so that they migrate with the atom between ranks.
 // Both atoms of a pair hold the same spring (the pair is computed with the
 // lower ID first), so no sign flips and no reverse communication are needed.
+// An atom holds as many springs as it has contacts: its own run of a flat
+// store (first_, count_), rebuilt each step from that step's contacts, and
+// appended to by atoms that arrive from another rank.
 class FixEggHistory : public LAMMPS_NS::Fix {
 public:
-    static constexpr int kMaxPartners = 16;
     FixEggHistory(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
     ~FixEggHistory() override;
     int setmask() override { return 0; }
@@ -116,6 +118,7 @@ public:
     int pack_exchange(int i, double *buf) override;
     int unpack_exchange(int nlocal, double *buf) override;
     double memory_usage() override;
+    double compute_scalar() override;  // f_egg_history: the most springs one egg holds
 
     // the spring of owned atom i with the atom of ID partner (0, 0 if none)
     void find(int i, tagint partner, double shear[2]) const;
@@ -123,14 +126,24 @@ public:
     void begin(int nlocal);
     void add(int i, tagint partner, const double shear[2]);
     void commit(int nlocal);
+    // the springs owned atom i holds
+    int count(int i) const { return count_[i]; }
 
 private:
-    int *count_ = nullptr;      // springs of each atom
-    tagint **partner_ = nullptr;
-    double **shear_ = nullptr;  // 2 per partner
-    std::vector<int> next_count_;
-    std::vector<tagint> next_partner_;
-    std::vector<double> next_shear_;
+    struct Spring {
+        tagint partner;
+        double shear[2];
+    };
+    struct Added {
+        int i;
+        Spring spring;
+    };
+    int *count_ = nullptr;  // springs of each atom
+    int *first_ = nullptr;  // where its run starts in store_
+    std::vector<Spring> store_;
+    std::vector<Added> added_;  // this step's, in the order of the contacts
+    std::vector<int> next_first_;
+    int most_ = 0;  // springs of the atom with the most, at the last commit (this rank)
 };
 
 class FixNVEEgg : public LAMMPS_NS::Fix {

@@ -1,56 +1,70 @@
-// fix egg/history: the tangential springs of pair_style egg, per owned atom.
+// fix egg/history: the tangential springs of pair_style egg, per owned atom,
+// as many as its contacts.
+#include <algorithm>
 #include <cstring>
 
 #include "atom.h"
+#include "comm.h"
 #include "egg_styles.hpp"
 #include "error.h"
 #include "memory.h"
+
+#include <mpi.h>
 
 using namespace LAMMPS_NS;
 
 namespace egg_host {
 
+namespace {
+constexpr int kPerSpring = 3;  // exchanged doubles: partner ID, two shear components
+}
+
 FixEggHistory::FixEggHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
 {
     if (narg != 3) error->all(FLERR, "fix egg/history is made by pair_style egg and takes no arguments");
     create_attribute = 1;
+    scalar_flag = 1;
+    global_freq = 1;
+    extscalar = 0;
     grow_arrays(atom->nmax);
     atom->add_callback(0);
-    for (int i = 0; i < atom->nlocal; i++) count_[i] = 0;
+    for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
 FixEggHistory::~FixEggHistory()
 {
     atom->delete_callback(id, 0);
     memory->destroy(count_);
-    memory->destroy(partner_);
-    memory->destroy(shear_);
+    memory->destroy(first_);
 }
 
 void FixEggHistory::grow_arrays(int nmax)
 {
     memory->grow(count_, nmax, "egg/history:count");
-    memory->grow(partner_, nmax, kMaxPartners, "egg/history:partner");
-    memory->grow(shear_, nmax, 2 * kMaxPartners, "egg/history:shear");
+    memory->grow(first_, nmax, "egg/history:first");
 }
 
+// (the run stays in the store: j takes i's)
 void FixEggHistory::copy_arrays(int i, int j, int)
 {
     count_[j] = count_[i];
-    std::memcpy(partner_[j], partner_[i], sizeof(tagint) * count_[i]);
-    std::memcpy(shear_[j], shear_[i], sizeof(double) * 2 * count_[i]);
+    first_[j] = first_[i];
 }
 
-void FixEggHistory::set_arrays(int i) { count_[i] = 0; }
+void FixEggHistory::set_arrays(int i)
+{
+    count_[i] = 0;
+    first_[i] = 0;
+}
 
 int FixEggHistory::pack_exchange(int i, double *buf)
 {
     int m = 0;
     buf[m++] = count_[i];
-    for (int k = 0; k < count_[i]; k++) {
-        buf[m++] = static_cast<double>(partner_[i][k]);  // IDs are exact in a double
-        buf[m++] = shear_[i][2 * k];
-        buf[m++] = shear_[i][2 * k + 1];
+    for (int k = first_[i]; k < first_[i] + count_[i]; k++) {
+        buf[m++] = static_cast<double>(store_[k].partner);  // IDs are exact in a double
+        buf[m++] = store_[k].shear[0];
+        buf[m++] = store_[k].shear[1];
     }
     return m;
 }
@@ -59,56 +73,66 @@ int FixEggHistory::unpack_exchange(int nlocal, double *buf)
 {
     int m = 0;
     count_[nlocal] = static_cast<int>(buf[m++]);
+    first_[nlocal] = static_cast<int>(store_.size());
     for (int k = 0; k < count_[nlocal]; k++) {
-        partner_[nlocal][k] = static_cast<tagint>(buf[m++]);
-        shear_[nlocal][2 * k] = buf[m++];
-        shear_[nlocal][2 * k + 1] = buf[m++];
+        Spring s;
+        s.partner = static_cast<tagint>(buf[m++]);
+        s.shear[0] = buf[m++];
+        s.shear[1] = buf[m++];
+        store_.push_back(s);
     }
     return m;
 }
 
 double FixEggHistory::memory_usage()
 {
-    return static_cast<double>(atom->nmax) * (sizeof(int) + kMaxPartners * (sizeof(tagint) + 2 * sizeof(double)));
+    return static_cast<double>(atom->nmax) * 2 * sizeof(int) + static_cast<double>(store_.capacity()) * sizeof(Spring) +
+           static_cast<double>(added_.capacity()) * sizeof(Added) + static_cast<double>(next_first_.capacity()) * sizeof(int);
 }
 
 void FixEggHistory::find(int i, tagint partner, double shear[2]) const
 {
     shear[0] = shear[1] = 0.0;
-    for (int k = 0; k < count_[i]; k++)
-        if (partner_[i][k] == partner) {
-            shear[0] = shear_[i][2 * k];
-            shear[1] = shear_[i][2 * k + 1];
+    for (int k = first_[i]; k < first_[i] + count_[i]; k++)
+        if (store_[k].partner == partner) {
+            shear[0] = store_[k].shear[0];
+            shear[1] = store_[k].shear[1];
             return;
         }
 }
 
-void FixEggHistory::begin(int nlocal)
-{
-    next_count_.assign(nlocal, 0);
-    next_partner_.resize(static_cast<size_t>(nlocal) * kMaxPartners);
-    next_shear_.resize(static_cast<size_t>(nlocal) * 2 * kMaxPartners);
-}
+void FixEggHistory::begin(int) { added_.clear(); }
 
 void FixEggHistory::add(int i, tagint partner, const double shear[2])
 {
-    int &n = next_count_[i];
-    if (n == kMaxPartners) stop_one(lmp, FLERR, "pair_style egg: an egg touches more than 16 others at once");
-    const size_t k = static_cast<size_t>(i) * kMaxPartners + n;
-    next_partner_[k] = partner;
-    next_shear_[2 * k] = shear[0];
-    next_shear_[2 * k + 1] = shear[1];
-    n++;
+    added_.push_back({i, {partner, {shear[0], shear[1]}}});
 }
 
+// The step's springs, grouped by atom (a counting sort, in the order added).
 void FixEggHistory::commit(int nlocal)
 {
-    for (int i = 0; i < nlocal; i++) {
-        count_[i] = next_count_[i];
-        const size_t k = static_cast<size_t>(i) * kMaxPartners;
-        std::memcpy(partner_[i], &next_partner_[k], sizeof(tagint) * count_[i]);
-        std::memcpy(shear_[i], &next_shear_[2 * k], sizeof(double) * 2 * count_[i]);
+    for (int i = 0; i < nlocal; i++) count_[i] = 0;
+    for (const Added &a : added_) count_[a.i]++;
+    int most = 0;
+    next_first_.resize(nlocal);
+    for (int i = 0, at = 0; i < nlocal; i++) {
+        first_[i] = next_first_[i] = at;
+        at += count_[i];
+        most = std::max(most, count_[i]);
     }
+    store_.resize(added_.size());
+    for (const Added &a : added_) store_[next_first_[a.i]++] = a.spring;
+    // room in the exchange buffer for the atom with the most springs
+    // (LIGGGHTS' convention, as its shear history does)
+    comm->maxexchange_fix = std::max(comm->maxexchange_fix, kPerSpring * most + 1);
+    most_ = most;
+}
+
+double FixEggHistory::compute_scalar()
+{
+    double mine = most_, all = 0.0;
+    MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    return all;
 }
 
 }  // namespace egg_host

@@ -11,8 +11,14 @@ add_test(NAME host_circles_match_gran
 add_test(NAME host_ranks_agree
          COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:host_check> ranks)
 add_test(NAME host_matches_library COMMAND host_check library)
+add_test(NAME host_crowd
+         COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:host_check> crowd)
 add_test(NAME host_bad_input
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+# a size ratio of 10 settles on 2 ranks, eggs holding more than 16 springs
+add_test(NAME host_polydisperse
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/polydisperse.sh $<TARGET_FILE:liggghts-egg> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/polydisperse)
 # an elastic gas keeps its energy with the default contact
 add_test(NAME host_energy
          COMMAND sh ${PROJECT_SOURCE_DIR}/bench/gas-energy $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/energy test)

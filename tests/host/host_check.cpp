@@ -7,6 +7,8 @@
 //   host_check circles-run   the same, positions over a run without friction
 //   host_check ranks     (under mpirun -np 2) the same settling run on 2 ranks
 //                        and on 1 rank, with the default contact
+//   host_check crowd     (under mpirun -np 2) a large disc touched by 44 small
+//                        ones, on 2 ranks and on 1: every spring kept
 //   host_check library   the pair style's contacts and forces against
 //                        egg_batch_contacts over all pairs (contact gp) or
 //                        egg_penetration_query pair by pair (contact depth) and
@@ -422,6 +424,140 @@ void library(const char *contact)
     check(df <= 1e-13 * fs && dt <= 1e-13 * ts && with_spring > 0, what);
 }
 
+// ---- crowd: one large disc touched by many small ones ----
+
+// A disc of radius 5 mm ringed by kCrowd discs of radius 0.35 mm, each
+// overlapping it by 0.02 mm.  fix move carries them all along x at one
+// velocity, so the geometry stays put while the large disc crosses from one
+// rank to the other (neighbour lists and migration every step), and the
+// large disc spins: every spring grows by its contact's tangential velocity
+// times dt each step, a sum the check repeats by hand.
+constexpr int kCrowd = 44;
+constexpr int kCrowdSteps = 100;
+
+double crowd_mass(int type) { return type == 1 ? 2500.0 * M_PI * 0.005 * 0.005 : 2500.0 * M_PI * 0.00035 * 0.00035; }
+
+std::string mass_text(double m)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", m);
+    return text;
+}
+
+std::string crowd_scene()
+{
+    std::string in =
+        "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary f f p\nnewton off\n"
+        "communicate single vel yes\nprocessors * 1 1\n"
+        "region box block 0 0.04 0 0.02 -0.001 0.001 units box\ncreate_box 2 box\n"
+        "neighbor 0.001 bin\nneigh_modify every 1 delay 0 check no\n"
+        "create_atoms 1 single 0.019 0.01 0 units box\n";
+    char line[128];
+    const double ring = 0.005 + 0.00035 - 0.00002;
+    for (int k = 0; k < kCrowd; k++) {
+        const double phi = 2.0 * M_PI * (k + 0.5) / kCrowd;
+        std::snprintf(line, sizeof line, "create_atoms 2 single %.17g %.17g 0 units box\n", 0.019 + ring * std::cos(phi),
+                      0.01 + ring * std::sin(phi));
+        in += line;
+    }
+    return in +
+           "pair_style egg kn 1e5 kt 1e4 gamman 0 gammat 100 mu 0.5\n"
+           "pair_coeff 1 1 0.005 0.005 0\npair_coeff 2 2 0.00035 0.00035 0\n"
+           "set type 1 mass " + mass_text(crowd_mass(1)) + "\nset type 2 mass " + mass_text(crowd_mass(2)) + "\n"
+           "fix carry all move linear 20 0 0\nset atom 1 omegaz 10\nfix plane all enforce2d\n"
+           "timestep 1e-6\nthermo_style custom step atoms\nrun " + std::to_string(kCrowdSteps) + "\n";
+}
+
+// The forces and torques of the run against the force law applied by hand
+// to the library's contacts, each spring advanced kCrowdSteps times.
+void crowd_check(Instance &in, const char *label)
+{
+    LAMMPS *lmp = in.lmp;
+    egg_host::PairEgg *pair = egg_host::find_pair_egg(lmp, "host_check");
+    // the springs the large disc holds, on its owner rank
+    egg_host::FixEggHistory *history = nullptr;
+    for (int i = 0; i < lmp->modify->nfix; i++)
+        if (std::strcmp(lmp->modify->fix[i]->style, "egg/history") == 0)
+            history = static_cast<egg_host::FixEggHistory *>(lmp->modify->fix[i]);
+    int mine = -1;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+        if (lmp->atom->tag[i] == 1) mine = history ? history->count(i) : -1;
+    int held = -1;
+    MPI_Allreduce(&mine, &held, 1, MPI_INT, MPI_MAX, lmp->world);
+    int nprocs, me;
+    MPI_Comm_size(lmp->world, &nprocs);
+    MPI_Comm_rank(lmp->world, &me);
+    const State st = gather(in);
+    if (me != 0) return;
+    // by hand: every pair the library finds touching, the lower ID first
+    std::map<int, std::vector<double>> expect;  // id -> fx fy torque
+    for (const auto &a : st.atoms) expect[a.first] = {0.0, 0.0, 0.0};
+    const double dt = lmp->update->dt;
+    int contacts = 0;
+    for (auto i = st.atoms.begin(); i != st.atoms.end(); ++i)
+        for (auto j = std::next(i); j != st.atoms.end(); ++j) {
+            const std::vector<double> &u = i->second, &w = j->second;  // x y vx vy omega fx fy torque
+            const int ti = i->first == 1 ? 1 : 2, tj = j->first == 1 ? 1 : 2;
+            const egg_pose qi = {u[0], u[1], 0.0}, qj = {w[0], w[1], 0.0};
+            egg_contact c;
+            egg_penetration_query(&pair->shape(ti), &qi, &pair->shape(tj), &qj, &pair->options(), &c);
+            if (!c.touching) continue;
+            contacts++;
+            const egg_host::Body bi = {{u[0], u[1]}, {u[2], u[3]}, u[4]}, bj = {{w[0], w[1]}, {w[2], w[3]}, w[4]};
+            const double en[2] = {-c.normal[0], -c.normal[1]};
+            const double mi = crowd_mass(ti), mj = crowd_mass(tj);
+            double shear[2] = {0.0, 0.0};
+            egg_host::PairForce pf{};
+            for (int step = 0; step < kCrowdSteps; step++)
+                pf = egg_host::contact_force(pair->law(), en, c.point, c.overlap, bi, bj, mi * mj / (mi + mj), dt, shear, true);
+            expect[i->first][0] += pf.f[0];
+            expect[i->first][1] += pf.f[1];
+            expect[i->first][2] += pf.torque_i;
+            expect[j->first][0] -= pf.f[0];
+            expect[j->first][1] -= pf.f[1];
+            expect[j->first][2] += pf.torque_j;
+        }
+    double df = 0.0, fs = 0.0, dtq = 0.0, ts = 0.0;
+    for (const auto &a : st.atoms) {
+        const std::vector<double> &e = expect[a.first];
+        df = std::max(df, std::hypot(a.second[5] - e[0], a.second[6] - e[1]));
+        fs = std::max(fs, std::hypot(e[0], e[1]));
+        dtq = std::max(dtq, std::fabs(a.second[7] - e[2]));
+        ts = std::max(ts, std::fabs(e[2]));
+    }
+    char what[320];
+    std::snprintf(what, sizeof what,
+                  "crowd, %s (%d rank%s): the large disc touches %d small ones and holds %d springs (%zu atoms, "
+                  "%d contacts)",
+                  label, nprocs, nprocs == 1 ? "" : "s", contacts, held, st.atoms.size(), contacts);
+    check(held == kCrowd && contacts == kCrowd && st.atoms.size() == kCrowd + 1u, what);
+    std::snprintf(what, sizeof what,
+                  "crowd, %s: forces equal the force law with the springs summed by hand to %.2e of the largest, "
+                  "torques to %.2e (allowed 1e-9: the geometry moves by rounding)",
+                  label, df / fs, dtq / ts);
+    check(df <= 1e-9 * fs && dtq <= 1e-9 * ts && ts > 0.0, what);
+}
+
+void crowd()
+{
+    int me, nprocs;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    MPI_Comm solo;
+    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+    {
+        Instance all(MPI_COMM_WORLD);
+        all.run(crowd_scene());
+        crowd_check(all, nprocs == 1 ? "one rank" : "the large disc crossing between the ranks");
+    }
+    if (me == 0 && nprocs > 1) {
+        Instance one(solo);
+        one.run(crowd_scene());
+        crowd_check(one, "one rank");
+    }
+    if (solo != MPI_COMM_NULL) MPI_Comm_free(&solo);
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -439,12 +575,13 @@ int main(int argc, char **argv)
     if (what == "circles") circles();
     else if (what == "circles-run") circles_run();
     else if (what == "ranks") ranks();
+    else if (what == "crowd") crowd();
     else if (what == "library") {
         library("gp");
         library("depth");
     }
     else {
-        if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library\n");
+        if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library|crowd\n");
         failures = 1;
     }
     int all = 0;
