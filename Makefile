@@ -248,7 +248,9 @@ CONFIG_INCLUDEDIR := $(INCLUDEDIR)
 endif
 CONFIG_OPENMP := $(if $(OPENMP_LIBS),;gomp)
 # the LIGGGHTS host's programs too, where LIGGGHTS and MPI are (as CMake)
-HAVE_LIGGGHTS := $(shell test -f $(LIGGGHTS_INCLUDE)/lammps.h && command -v $(MPICXX) >/dev/null 2>&1 && echo yes)
+# (an MPI wrapper that cannot find mpi.h, as openmpi-bin without libopenmpi-dev, counts as none)
+HAVE_LIGGGHTS := $(shell test -f $(LIGGGHTS_INCLUDE)/lammps.h && command -v $(MPICXX) >/dev/null 2>&1 && \
+                   $(MPICXX) -E -x c++ -include mpi.h /dev/null >/dev/null 2>&1 && echo yes)
 install: lib $(if $(HAVE_LIGGGHTS),host)
 	install -d $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(LIBDIR)/cmake/eggcontact
 	install -m 644 include/eggcontact.h $(DESTDIR)$(INCLUDEDIR)/

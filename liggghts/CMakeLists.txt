@@ -1,6 +1,34 @@
 # The LIGGGHTS host: the egg styles, the driver liggghts-egg and the dump
 # picture tool egg-svg.  Built when Debian's LIGGGHTS (liggghts,
 # libliggghts-dev) and Open MPI are installed.
+# An MPI wrapper without its headers (openmpi-bin without libopenmpi-dev:
+# its mpicxx names a header folder that only the -dev package brings) makes
+# FindMPI stop the whole configure, the C library's too; so the wrapper's
+# header folders are looked at first, and the host is skipped if mpi.h is in
+# none of them.
+if(NOT MPI_CXX_COMPILER)
+  find_program(MPI_CXX_COMPILER NAMES mpicxx mpic++ mpiCC)
+endif()
+if(MPI_CXX_COMPILER)
+  execute_process(COMMAND ${MPI_CXX_COMPILER} -showme:incdirs OUTPUT_VARIABLE _egg_mpi_incdirs
+                  RESULT_VARIABLE _egg_mpi_status ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(_egg_mpi_status EQUAL 0 AND _egg_mpi_incdirs)  # (Open MPI's wrappers answer -showme)
+    separate_arguments(_egg_mpi_incdirs UNIX_COMMAND "${_egg_mpi_incdirs}")
+    set(_egg_mpi_header "")
+    foreach(_dir ${_egg_mpi_incdirs})
+      if(EXISTS "${_dir}/mpi.h")
+        set(_egg_mpi_header "${_dir}/mpi.h")
+      endif()
+    endforeach()
+    if(NOT _egg_mpi_header)
+      string(REPLACE ";" " " _egg_mpi_incdirs "${_egg_mpi_incdirs}")
+      message(STATUS "LIGGGHTS host: not built (${MPI_CXX_COMPILER} has no mpi.h in ${_egg_mpi_incdirs}: "
+                     "apt-get install libopenmpi-dev)")
+      set(EGG_HOST_BUILT OFF PARENT_SCOPE)
+      return()
+    endif()
+  endif()
+endif()
 find_package(MPI COMPONENTS CXX QUIET)
 find_path(LIGGGHTS_INCLUDE_DIR lammps.h PATH_SUFFIXES liggghts)
 find_library(LIGGGHTS_LIBRARY liggghts)

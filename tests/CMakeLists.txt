@@ -90,6 +90,8 @@ endif()
 # Packaging: consumers of the installed tree, exported symbols, ABI.
 add_test(NAME consumers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/install.sh ${CMAKE_BINARY_DIR}
                                    ${PROJECT_SOURCE_DIR})
+add_test(NAME consumers_partial_mpi COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/partial_mpi.sh ${PROJECT_SOURCE_DIR}
+                                           ${CMAKE_CURRENT_BINARY_DIR}/partial_mpi)
 add_test(NAME exported_symbols COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/symbols.sh
                                           $<TARGET_FILE:eggcontact> $<$<BOOL:${EGG_WITH_FORTRAN}>:$<TARGET_FILE:eggcontact_fortran>>)
 add_test(NAME abi_baseline COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/consumers/abi.sh $<TARGET_FILE:eggcontact>
