@@ -1,7 +1,6 @@
 // fix egg/history: the tangential springs of pair_style egg, per owned atom,
 // as many as its contacts.
 #include <algorithm>
-#include <cstring>
 
 #include "atom.h"
 #include "comm.h"
