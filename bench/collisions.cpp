@@ -25,6 +25,7 @@
 #include "collide.h"
 #include "eggcontact.h"
 #include "force_law.hpp"
+#include "pairs.h"
 
 using egg_host::ContactDefinition;
 
@@ -152,28 +153,18 @@ Gradient gradient_check(const ShapePair &pair, ContactDefinition def, int n, uns
         const egg_pose q1 = {0.0, 0.0, 2.0 * M_PI * collide_uniform(&seed)};
         const double phi = 2.0 * M_PI * collide_uniform(&seed), theta2 = 2.0 * M_PI * collide_uniform(&seed);
         const double ux = std::cos(phi), uy = std::sin(phi);
-        double lo = 0.0, hi = s1.rbound + s2.rbound;  // touching at lo, apart at hi
-        for (int k = 0; k < 60; k++) {
-            const double mid = 0.5 * (lo + hi);
-            const egg_pose q2 = {mid * ux, mid * uy, theta2};
-            int t = 0;
-            egg_touching(&s1, &q1, &s2, &q2, nullptr, &t);
-            (t ? lo : hi) = mid;
-        }
+        const double touch = contact_distance(&s1, &q1, &s2, {0.0, 0.0, theta2}, ux, uy);
         const double push = bmin * std::pow(10.0, -3.0 + collide_uniform(&seed));
-        const egg_pose q2 = {(lo - push) * ux, (lo - push) * uy, theta2};
-        egg_contact c, cp, cm;
+        const egg_pose q2 = {(touch - push) * ux, (touch - push) * uy, theta2};
+        egg_contact c, moved;
         if (depth(q1, q2, &c) <= 0.0) continue;
         const double h = 1e-7 * size;
         double grad[3];
-        for (int k = 0; k < 3; k++) {
-            egg_pose plus = q2, minus = q2;
-            double *vp = k == 0 ? &plus.x : k == 1 ? &plus.y : &plus.theta;
-            double *vm = k == 0 ? &minus.x : k == 1 ? &minus.y : &minus.theta;
-            const double step = k == 2 ? h / size : h;
-            *vp += step;
-            *vm -= step;
-            grad[k] = (depth(q1, plus, &cp) - depth(q1, minus, &cm)) / (2.0 * step);
+        for (int k = 0; k < 3; k++) {  // x, y, theta (a turn by h / size moves points by h)
+            const double step[3] = {k == 0 ? h : 0.0, k == 1 ? h : 0.0, k == 2 ? h / size : 0.0};
+            const egg_pose plus = {q2.x + step[0], q2.y + step[1], q2.theta + step[2]};
+            const egg_pose minus = {q2.x - step[0], q2.y - step[1], q2.theta - step[2]};
+            grad[k] = (depth(q1, plus, &moved) - depth(q1, minus, &moved)) / (2.0 * step[k]);
         }
         const double dot = -(grad[0] * c.normal[0] + grad[1] * c.normal[1]);
         const double cross = -(grad[0] * c.normal[1] - grad[1] * c.normal[0]);

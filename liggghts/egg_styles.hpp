@@ -46,6 +46,7 @@ public:
     const egg_metrics &metrics(int type) const { return metrics_[type - 1]; }
     const ForceLaw &law() const { return law_; }
     const egg_options &options() const { return options_; }
+    const FixEggHistory *history() const { return history_; }  // null without springs
     ContactDefinition definition() const { return definition_; }
     double *theta() const;  // per-atom angle, owned and ghost atoms
 
@@ -142,8 +143,7 @@ private:
     int *first_ = nullptr;  // where its run starts in store_
     std::vector<Spring> store_;
     std::vector<Added> added_;  // this step's, in the order of the contacts
-    std::vector<int> next_first_;
-    int most_ = 0;  // springs of the atom with the most, at the last commit (this rank)
+    int most(int nlocal) const;  // the springs of this rank's atom with the most
 };
 
 class FixNVEEgg : public LAMMPS_NS::Fix {

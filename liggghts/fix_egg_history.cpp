@@ -86,7 +86,7 @@ int FixEggHistory::unpack_exchange(int nlocal, double *buf)
 double FixEggHistory::memory_usage()
 {
     return static_cast<double>(atom->nmax) * 2 * sizeof(int) + static_cast<double>(store_.capacity()) * sizeof(Spring) +
-           static_cast<double>(added_.capacity()) * sizeof(Added) + static_cast<double>(next_first_.capacity()) * sizeof(int);
+           static_cast<double>(added_.capacity()) * sizeof(Added);
 }
 
 void FixEggHistory::find(int i, tagint partner, double shear[2]) const
@@ -107,29 +107,34 @@ void FixEggHistory::add(int i, tagint partner, const double shear[2])
     added_.push_back({i, {partner, {shear[0], shear[1]}}});
 }
 
-// The step's springs, grouped by atom (a counting sort, in the order added).
+// The step's springs, grouped by atom (a counting sort, in the order added;
+// count_ is the cursor of the second pass).
 void FixEggHistory::commit(int nlocal)
 {
     for (int i = 0; i < nlocal; i++) count_[i] = 0;
     for (const Added &a : added_) count_[a.i]++;
-    int most = 0;
-    next_first_.resize(nlocal);
     for (int i = 0, at = 0; i < nlocal; i++) {
-        first_[i] = next_first_[i] = at;
+        first_[i] = at;
         at += count_[i];
-        most = std::max(most, count_[i]);
+        count_[i] = 0;
     }
     store_.resize(added_.size());
-    for (const Added &a : added_) store_[next_first_[a.i]++] = a.spring;
+    for (const Added &a : added_) store_[first_[a.i] + count_[a.i]++] = a.spring;
     // room in the exchange buffer for the atom with the most springs
     // (LIGGGHTS' convention, as its shear history does)
-    comm->maxexchange_fix = std::max(comm->maxexchange_fix, kPerSpring * most + 1);
-    most_ = most;
+    comm->maxexchange_fix = std::max(comm->maxexchange_fix, kPerSpring * most(nlocal) + 1);
+}
+
+int FixEggHistory::most(int nlocal) const
+{
+    int m = 0;
+    for (int i = 0; i < nlocal; i++) m = std::max(m, count_[i]);
+    return m;
 }
 
 double FixEggHistory::compute_scalar()
 {
-    double mine = most_, all = 0.0;
+    double mine = most(atom->nlocal), all = 0.0;
     MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MAX, world);
     return all;
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 
 #include "atom.h"
@@ -345,7 +346,7 @@ void PairEgg::compute(int eflag, int vflag)
             torque[j][2] += pf.torque_j;
         }
         if (evflag) {
-            // the springs' energy as the pair's (thermo keyword pe)
+            // the springs' energy as the pair's (compute pe)
             const double e = eflag_either ? spring_energy(law_, c.overlap, shear) : 0.0;
             ev_tally_xyz(i, j, nlocal, 0, e, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
         }
@@ -357,13 +358,11 @@ void stop_one(LAMMPS *lmp, const char *file, int line, const std::string &msg)
 {
     int me = 0;
     MPI_Comm_rank(lmp->world, &me);
-    FILE *out = lmp->screen ? lmp->screen : stderr;
-    std::fprintf(out, "ERROR on proc %d: %s (%s:%d)\n", me, msg.c_str(), file, line);
-    std::fflush(out);
-    if (lmp->logfile) {
-        std::fprintf(lmp->logfile, "ERROR on proc %d: %s (%s:%d)\n", me, msg.c_str(), file, line);
-        std::fflush(lmp->logfile);
-    }
+    for (FILE *out : {lmp->screen ? lmp->screen : stderr, lmp->logfile})
+        if (out) {
+            std::fprintf(out, "ERROR on proc %d: %s (%s:%d)\n", me, msg.c_str(), file, line);
+            std::fflush(out);
+        }
     MPI_Abort(lmp->world, 1);
     std::abort();  // (MPI_Abort does not return)
 }

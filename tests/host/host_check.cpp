@@ -475,10 +475,7 @@ void crowd_check(Instance &in, const char *label)
     LAMMPS *lmp = in.lmp;
     egg_host::PairEgg *pair = egg_host::find_pair_egg(lmp, "host_check");
     // the springs the large disc holds, on its owner rank
-    egg_host::FixEggHistory *history = nullptr;
-    for (int i = 0; i < lmp->modify->nfix; i++)
-        if (std::strcmp(lmp->modify->fix[i]->style, "egg/history") == 0)
-            history = static_cast<egg_host::FixEggHistory *>(lmp->modify->fix[i]);
+    const egg_host::FixEggHistory *history = pair->history();
     int mine = -1;
     for (int i = 0; i < lmp->atom->nlocal; i++)
         if (lmp->atom->tag[i] == 1) mine = history ? history->count(i) : -1;
@@ -527,9 +524,8 @@ void crowd_check(Instance &in, const char *label)
     }
     char what[320];
     std::snprintf(what, sizeof what,
-                  "crowd, %s (%d rank%s): the large disc touches %d small ones and holds %d springs (%zu atoms, "
-                  "%d contacts)",
-                  label, nprocs, nprocs == 1 ? "" : "s", contacts, held, st.atoms.size(), contacts);
+                  "crowd, %s (%d rank%s): the large disc touches %d small ones and holds %d springs (%zu atoms)",
+                  label, nprocs, nprocs == 1 ? "" : "s", contacts, held, st.atoms.size());
     check(held == kCrowd && contacts == kCrowd && st.atoms.size() == kCrowd + 1u, what);
     std::snprintf(what, sizeof what,
                   "crowd, %s: forces equal the force law with the springs summed by hand to %.2e of the largest, "
