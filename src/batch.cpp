@@ -1,13 +1,13 @@
 // The contacts of many candidate pairs.  Pairs are taken in chunks; in a
-// chunk, the pairs on the common path of the one-at-a-time query (Newton,
-// no sampled starts: every pair of shapes with a/b <= 3 and K <= 0.9 but two
-// circles, and not deep: query.hpp's deep_pair) have their particular-point searches run in lock-step
-// (lockstep.hpp), kLanes at a time; every other pair, and every lane that
-// leaves the common path, goes through the one-at-a-time query.  Either way
-// a pair's contact is the one egg_contact_query (or egg_touching) gives, to
-// the bit.  Chunks are shared among threads (OpenMP) and their contacts
-// written in pair order, so that the output is the same for any number of
-// threads.  No allocation: a chunk lives on its thread's stack.
+// chunk, the pairs whose class (classify.hpp) takes the common path
+// (on_common_path: Newton from the two cheap starts) have their
+// particular-point searches run in lock-step (lockstep.hpp), kLanes at a
+// time; every other pair, and every lane that leaves the common path, goes
+// through the one-at-a-time query.  Either way a pair's contact is the one
+// egg_contact_query (or egg_touching) gives, to the bit.  Chunks are shared
+// among threads (OpenMP) and their contacts written in pair order, so that
+// the output is the same for any number of threads.  No allocation: a chunk
+// lives on its thread's stack.
 #include "batch.hpp"
 
 #include "lockstep.hpp"
@@ -29,8 +29,8 @@ struct PairWork {
     const egg_shape *s1, *s2;
     const egg_pose *q2;
     PairFrame f;
-    Frame T21;             // egg 2's frame into egg 1's
-    PairStarts st;         // the searches' set-up (query.hpp)
+    PairClass c;           // its class (classify.hpp)
+    SearchSetup u;         // and the searches' set-up
     double m1g, m1x, m1y;  // search 1: egg 2's potential at P1, and P1 in egg 2's frame
     int evaluations;
 };
@@ -66,21 +66,18 @@ void solve_depth(const Scene &sc, const egg_pair *pairs, int begin, int end, con
     }
 }
 
-// A pair's frame and set-up, and its way on: settled (apart), the
-// one-at-a-time query, or the lock-step searches.
+// A pair's frame and class, and its way on: settled (apart), the
+// one-at-a-time query, or the lock-step searches.  (The boxes, exact, are
+// tested first on every pair: cheap next to a search, they settle a fifth
+// of a gas's near misses.)
 enum class Route { kSettled, kOneAtATime, kLockstep };
 
 Route prepare(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, const Settings &set,
               Level level, PairWork &w, bool *rejected) {
     *rejected = !pair_frame(s1, q1, s2, q2, &w.f);
     if (*rejected || boxes_apart(s1, s2, w.f.T12)) return Route::kSettled;  // (not touching: out stays zero)
-    const bool common = set.solver == EGG_SOLVER_NEWTON && start_samples(s1, s2) == 0 &&
-                        !(s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) &&
-                        !(level == Level::kContact && same_set(s1, s2, w.f.T12));
-    if (!common) return Route::kOneAtATime;
-    w.T21 = w.f.T12.inverse();
-    w.st = pair_starts(s1, s2, w.f.T12, w.T21);
-    if (deep_pair(w.st.near21, w.st.near12)) return Route::kOneAtATime;
+    w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);
+    if (!on_common_path(w.c)) return Route::kOneAtATime;
     w.s1 = &s1;
     w.s2 = &s2;
     w.q2 = &q2;
@@ -125,7 +122,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         ch.list, n1, set, goal,
         [&](LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            fill_lane(L, l, *w.s1, *w.s2, w.f.T12, facing_starts(*w.s1, w.st.u1x, w.st.u1y));
+            fill_lane(L, l, *w.s1, *w.s2, w.f.T12, facing_starts(*w.s1, w.u.st.u1x, w.u.st.u1y));
         },
         [&](const LaneSearch &L, int l, int slot) {
             PairWork &w = ch.work[slot];
@@ -156,11 +153,11 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         ch.list, n2, set, goal,
         [&](LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            fill_lane(L, l, *w.s2, *w.s1, w.T21, hint_starts(*w.s2, w.m1x, w.m1y, w.st.u2x, w.st.u2y));
+            fill_lane(L, l, *w.s2, *w.s1, w.u.T21, hint_starts(*w.s2, w.m1x, w.m1y, w.u.st.u2x, w.u.st.u2y));
         },
         [&](const LaneSearch &L, int l, int slot) {
             const PairWork &w = ch.work[slot];
-            if (L.fallback(l) || missed_valley(w.m1g, LaneSearch::at(L.g, l), w.st.near12)) {
+            if (L.fallback(l) || missed_valley(w.m1g, LaneSearch::at(L.g, l), w.u.st.near12)) {
                 one_at_a_time(slot);  // (a missed valley: searched densely there)
                 return;
             }

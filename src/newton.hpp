@@ -121,8 +121,8 @@ Minimum newton_minimize(const Obj &obj, PotentialAlong e, double c, double s, do
             // exactly, the value by Taylor, no derivatives -- where the
             // quadratic model is trusted.  An untrusted last step (a tol
             // above kQuadratic, or a change beyond kModelChange) gets the
-            // value evaluated there: the model can predict anything over it
-            // (tol = 0.1 along an egg of a/b = 1e5 made a false contact).
+            // value evaluated there: the model can predict anything over it,
+            // a false contact included.
             rotate(&c, &s, d);
             const double change = model_change(e.g1, e.g2, d);
             if (untrusted_last_step(d, change)) {

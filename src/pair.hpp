@@ -40,7 +40,7 @@ inline void unit(double x, double y, double *c, double *s) {
 // unit() for a difference of two centres, which may be as short as 1e-160
 // (nearly coincident circles): scaled first, so that its square does not
 // go subnormal and the result stays a unit vector.  Kept apart from unit(),
-// whose hot-path callers never see such vectors (the branch costs them 2%).
+// whose hot-path callers never see such vectors (and would pay for the branch).
 inline void unit_scaled(double x, double y, double *c, double *s) {
     const double m = max2(std::fabs(x), std::fabs(y));
     if (m > 1e-145) return unit(x, y, c, s);  // (the square keeps its digits)

@@ -7,17 +7,19 @@
 // (rho: the radii of curvature at the support points).  The depth is the
 // global minimum of s, positive exactly when the eggs overlap (the
 // separating-axis theorem; eggs are convex).  The search, from 8 boundary
-// samples of each egg spread in normal angle (Rim):
-//  - light pairs, the common case: s at the normals of one egg's samples
-//    (Fan), that egg's support point exact, the other's its best sample;
-//    from the lowest, Newton on (phi, t1, t2) together (joint_mtd; where it
-//    gives up, the nested search nested_mtd); then from the lowest other
-//    sampled valley that may hide a lower minimum, and from every sample
-//    below the minimum found;
-//  - deep pairs (beyond kLightDepth) and flat faces (K > 0.9): both eggs'
-//    16 directions, a descent from every sampled valley that may hide a
-//    lower minimum, and s and s' exactly at 16 even directions, every valley
-//    between them searched.
+// samples of each egg spread in normal angle (Rim), in phases (newton_mtd):
+//  1. light_fan, light pairs, the common case: s at the normals of one egg's
+//     samples (Fan), that egg's support point exact, the other's its best
+//     sample; from the lowest, Newton on (phi, t1, t2) together (joint_mtd;
+//     where it gives up, the nested search nested_mtd); then from the lowest
+//     other sampled valley that may hide a lower minimum, and from every
+//     sample below the minimum found;
+//  2. merged_valleys, deep pairs (beyond kLightDepth) and flat faces (high
+//     K, classify.hpp): both eggs' 16 directions, a descent from every
+//     sampled valley that may hide a lower minimum;
+//  3. even_directions: s and s' exactly at 32 even directions, every valley
+//     between them searched;
+//  4. flat_face_starts: from the middle of each flat face.
 // Support points come from the boundary parameter, not the potential: no
 // ghost zone enters.
 #include "query.hpp"
@@ -445,10 +447,6 @@ Valleys sampled_valleys(const Samples &m, double nc, double ns, double depth) {
     return v;
 }
 
-// Below this depth (of the smallest half-axis) a pair is light: one egg's
-// directions find its valley and show that no other is lower.
-constexpr double kLightDepth = 0.2;
-
 // The nested search from a sample, where the joint one gave up (after
 // `joint`'s evaluations): Newton on phi, each support point by its own
 // Newton search; where that does not converge, bisection on the sign of s'.
@@ -468,13 +466,23 @@ EGG_SIDE_CLONES MtdResult nested_mtd(const egg_shape &s1, const egg_shape &s2, c
                      joint.evaluations + sep.evaluations + mm.evaluations, mm.converged && sep.converged};
 }
 
-MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set) {
-    Rim r1(s1), r2(s2);
-    r1.move(T);
-    MtdResult r{};  // the lowest minimum found
-    r.depth = HUGE_VAL;
-    int evaluations = 0;
-    auto descend = [&](const Sample &m) {
+// One depth search: the two eggs' rims, the lowest minimum found, and the
+// evaluations spent.
+struct MtdSearch {
+    const egg_shape &s1, &s2;
+    const Frame &T;
+    const Settings &set;
+    Rim r1, r2;
+    MtdResult r;
+    int evaluations;
+
+    MtdSearch(const egg_shape &a, const egg_shape &b, const Frame &T12, const Settings &st)
+        : s1(a), s2(b), T(T12), set(st), r1(a), r2(b), r{}, evaluations(0) {
+        r1.move(T);
+        r.depth = HUGE_VAL;
+    }
+    // a descent from a sample: the joint search, or where it gives up the nested one
+    void descend(const Sample &m) {
         MtdResult j;  // (joint_mtd sets every field when it converges; nested_mtd when not)
         j.evaluations = 0;
         if (!joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, &j)) j = nested_mtd(s1, s2, T, m, set, j);
@@ -483,92 +491,120 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
             r = j;
         else if (!j.converged)
             r.converged = false;
-    };
-    auto finish = [&]() {
-        r.evaluations = evaluations;
-        return r;
-    };
+    }
     // Another valley is searched from a sampled one unless that lies above
     // the minimum found by more than a valley's bottom can lie below a
     // sample: half the largest curvature of s (rho1 + rho2 at most) times
     // the square of the largest gap between sampled directions.  (A sample's
     // s is never above the true one: its support points are boundary
     // points, not the farthest ones.)
-    auto may_hide = [&](double g, double gap2) { return g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2; };
-    const bool flat = max2(s1.K, s2.K) > 0.9;
-    const bool from1 = r1.rho_max >= r2.rho_max;
-    Sample start{};
-    if (!flat) {
-        // First one egg's 8 directions: the one with the larger curvature
-        // radius, so that the other's samples approximate its support the
-        // better.
-        (from1 ? r1 : r2).normals();
-        const Fan fan = from1 ? Fan(r1, r2, true) : Fan(r2, r1, false);
-        const egg_shape &other = from1 ? s2 : s1;
-        start = fan.sample(fan.best, other, T);
-        descend(start);
-        if (!(r.depth > 0.0)) return finish();  // a separating direction: apart, whatever the other valleys
-        const double size = min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
-        if (r.depth < kLightDepth * size) {
-            const double sign = from1 ? 1.0 : -1.0;  // (the fan's directions are sign times own's normals)
-            const Valleys v = sampled_valleys<kRim>(Fan::Normals{fan}, sign * r.nc, sign * r.ns, r.depth);
-            if (v.count > 0 && may_hide(fan.g[v.others[0]], v.gap2)) descend(fan.sample(v.others[0], other, T));
-            // and each sample below the minimum found: another valley may be lower
-            const unsigned below = v.below & ~(1u << fan.best);
-            for (int k = 0; below != 0u && k < kRim; ++k)
-                if ((below >> k & 1u) && fan.g[k] < r.depth) descend(fan.sample(k, other, T));
-            return finish();
-        }
+    bool may_hide(double g, double gap2) const { return g < r.depth + 0.5 * (r1.rho_max + r2.rho_max) * gap2; }
+    MtdResult finish() {
+        r.evaluations = evaluations;
+        return r;
     }
-    // both eggs' directions, 16 in all
-    if (flat || from1) r2.normals();
-    if (flat || !from1) r1.normals();
+};
+
+// Phase 1 (no flat face): one egg's 8 directions, that of the larger
+// curvature radius, so that the other's samples approximate its support the
+// better.  True when that settles the pair: a separating direction, or a
+// light depth (kLightDepth), after a descent from the lowest other sampled
+// valley that may hide a lower minimum and from every sample below the
+// minimum found.
+bool light_fan(MtdSearch &q, bool from1, Sample *start) {
+    (from1 ? q.r1 : q.r2).normals();
+    const Fan fan = from1 ? Fan(q.r1, q.r2, true) : Fan(q.r2, q.r1, false);
+    const egg_shape &other = from1 ? q.s2 : q.s1;
+    *start = fan.sample(fan.best, other, q.T);
+    q.descend(*start);
+    if (!(q.r.depth > 0.0)) return true;  // a separating direction: apart, whatever the other valleys
+    const double size = min2(min2(q.s1.a, q.s1.b), min2(q.s2.a, q.s2.b));
+    if (!(q.r.depth < kLightDepth * size)) return false;
+    const double sign = from1 ? 1.0 : -1.0;  // (the fan's directions are sign times own's normals)
+    const Valleys v = sampled_valleys<kRim>(Fan::Normals{fan}, sign * q.r.nc, sign * q.r.ns, q.r.depth);
+    if (v.count > 0 && q.may_hide(fan.g[v.others[0]], v.gap2)) q.descend(fan.sample(v.others[0], other, q.T));
+    const unsigned below = v.below & ~(1u << fan.best);
+    for (int k = 0; below != 0u && k < kRim; ++k)
+        if ((below >> k & 1u) && fan.g[k] < q.r.depth) q.descend(fan.sample(k, other, q.T));
+    return true;
+}
+
+// Phase 2: both eggs' directions, 16 in all, merged in angular order.  With
+// a flat face, a descent from the lowest; else from every sampled valley
+// that may hide a lower minimum, the lowest first (the nearest too: it may
+// lie in another valley; not phase 1's start again).
+void merged_valleys(MtdSearch &q, bool flat, bool from1, Sample *start) {
+    if (flat || from1) q.r2.normals();
+    if (flat || !from1) q.r1.normals();
     Sample samples[2 * kRim];
-    const int best = merged_samples(r1, r2, samples);
+    const int best = merged_samples(q.r1, q.r2, samples);
     if (flat) {
-        start = samples[best];
-        descend(start);
-    } else {
-        // every sampled valley that may hide a lower minimum, the lowest first
-        const Valleys v = sampled_valleys<2 * kRim>(SampleList{samples}, r.nc, r.ns, r.depth);
-        // (the nearest too: it may lie in another valley; not the start again)
-        const bool again = v.near >= 0 && samples[v.near].nc == start.nc && samples[v.near].ns == start.ns;
-        if (v.near >= 0 && !again && may_hide(samples[v.near].g, v.gap2)) descend(samples[v.near]);
-        for (int i = 0; i < v.count; ++i)
-            if (may_hide(samples[v.others[i]].g, v.gap2)) descend(samples[v.others[i]]);
+        *start = samples[best];
+        q.descend(*start);
+        return;
     }
-    // Deep pairs and flat faces: the rim's samples can miss the valley of
-    // the minimum (several valleys of nearly one height; a flat face's
-    // normals bunch at its corners).  s and s' exactly, at 16 evenly spaced
-    // directions; each valley between two of them (s' turning from negative
-    // to positive) searched from its lower side.
+    const Valleys v = sampled_valleys<2 * kRim>(SampleList{samples}, q.r.nc, q.r.ns, q.r.depth);
+    const bool again = v.near >= 0 && samples[v.near].nc == start->nc && samples[v.near].ns == start->ns;
+    if (v.near >= 0 && !again && q.may_hide(samples[v.near].g, v.gap2)) q.descend(samples[v.near]);
+    for (int i = 0; i < v.count; ++i)
+        if (q.may_hide(samples[v.others[i]].g, v.gap2)) q.descend(samples[v.others[i]]);
+}
+
+// Phase 3 (deep pairs and flat faces): the rim's samples can miss the valley
+// of the minimum (several valleys of nearly one height; a flat face's
+// normals bunch at its corners).  s and s' exactly, at kEven evenly spaced
+// directions; each valley between two of them (s' turning from negative to
+// positive) searched from its lower side.  Returns what the exact
+// evaluations spent (accounted by the caller, after phase 4, as the search
+// always has).
+struct Spent {
+    int evaluations;
+    bool converged;
+};
+Spent even_directions(MtdSearch &q) {
     constexpr int kEven = 32;
     Sample even[kEven];
     double slope[kEven];
-    Separation sep{s1, s2, T, set.tol, set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
+    Separation sep{q.s1, q.s2, q.T, q.set.tol, q.set.max_iter, {}, {}, 0.0, 0.0, 0.0, 0.0, 0, true};
     for (int i = 0, k = 0, j = 0; i < kEven; ++i) {
         const double nc = std::cos(kTwoPi * i / kEven), ns = std::sin(kTwoPi * i / kEven);
-        k = r1.lowest(-nc, -ns, k);
-        j = r2.lowest(nc, ns, j);
-        sep.w1.c = r1.c[k];
-        sep.w1.s = r1.s[k];
-        sep.w2.c = r2.c[j];
-        sep.w2.s = r2.s[j];
+        k = q.r1.lowest(-nc, -ns, k);
+        j = q.r2.lowest(nc, ns, j);
+        sep.w1.c = q.r1.c[k];
+        sep.w1.s = q.r1.s[k];
+        sep.w2.c = q.r2.c[j];
+        sep.w2.s = q.r2.s[j];
         const PotentialAlong e = sep(nc, ns);
         even[i] = Sample{nc, ns, e.g, sep.w1.c, sep.w1.s, sep.w2.c, sep.w2.s};
         slope[i] = e.g1;
     }
     for (int i = 0; i < kEven; ++i) {
         const int next = (i + 1) % kEven;
-        if (slope[i] < 0.0 && slope[next] > 0.0) descend(even[i].g <= even[next].g ? even[i] : even[next]);
+        if (slope[i] < 0.0 && slope[next] > 0.0) q.descend(even[i].g <= even[next].g ? even[i] : even[next]);
     }
-    // and the V itself: the face's normal as the direction (n from egg 1
-    // to egg 2, in egg 2's frame), the support point at the face's middle
-    if (s1.K > 0.9) descend(Sample{-T.r00, -T.r10, 0.0, -1.0, 0.0, start.c2, start.sn2});
-    if (s2.K > 0.9) descend(Sample{1.0, 0.0, 0.0, start.c1, start.sn1, -1.0, 0.0});
-    evaluations += sep.evaluations;
-    r.converged = r.converged && sep.converged;
-    return finish();
+    return Spent{sep.evaluations, sep.converged};
+}
+
+// Phase 4 (high K): the V of a flat face itself, the face's normal as the
+// direction (n from egg 1 to egg 2, in egg 2's frame) and the support point
+// at the face's middle.
+void flat_face_starts(MtdSearch &q, const Sample &start) {
+    if (is_high_k(q.s1)) q.descend(Sample{-q.T.r00, -q.T.r10, 0.0, -1.0, 0.0, start.c2, start.sn2});
+    if (is_high_k(q.s2)) q.descend(Sample{1.0, 0.0, 0.0, start.c1, start.sn1, -1.0, 0.0});
+}
+
+MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const PairKind &kind,
+                     const Settings &set) {
+    MtdSearch q(s1, s2, T, set);
+    const bool from1 = q.r1.rho_max >= q.r2.rho_max;
+    Sample start{};
+    if (!kind.high_k && light_fan(q, from1, &start)) return q.finish();
+    merged_valleys(q, kind.high_k, from1, &start);
+    const Spent even = even_directions(q);
+    flat_face_starts(q, start);
+    q.evaluations += even.evaluations;
+    q.r.converged = q.r.converged && even.converged;
+    return q.finish();
 }
 
 // ---- the GSL path: a global grid in phi, each support point by GSL too ----
@@ -616,7 +652,7 @@ EGG_COLD MtdResult gsl_mtd(const egg_shape &s1, const egg_shape &s2, const Frame
     const Objective1D f{&gsl_sep_value, &gsl_sep_slope, &ctx};
     // finer for elongated eggs and flat faces, whose s has sharper valleys
     const double K = max2(s1.K, s2.K);
-    const int samples = 64 + static_cast<int>(min2(16.0 * (s1.aspect + s2.aspect) + (K > 0.9 ? 8.0 / std::sqrt(1.0 - K) : 0.0), 4096.0));
+    const int samples = 64 + static_cast<int>(min2(16.0 * (s1.aspect + s2.aspect) + (K > kHighK ? 8.0 / std::sqrt(1.0 - K) : 0.0), 4096.0));
     const Minimum m = gsl_minimize(f, samples, gsl_tolerance(set), set.tol, set.max_iter);
     double dx, dy, P1x, P1y;
     const double phi = std::atan2(m.s, m.c);
@@ -633,6 +669,9 @@ EGG_COLD MtdResult gsl_mtd(const egg_shape &s1, const egg_shape &s2, const Frame
     r.converged = m.converged;
     return r;
 }
+
+// EGG_SOLVER_CHECKED compares verdicts and depths (0 when apart).
+Verdict mtd_verdict(const MtdResult &r) { return Verdict{r.depth > 0.0, max2(r.depth, 0.0)}; }
 
 // Two circles: on the line of centres, closed form.
 MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
@@ -657,22 +696,20 @@ EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, con
     PairFrame f;
     const bool apart = !pair_frame(s1, q1, s2, q2, &f);
     if (circles_apart) *circles_apart = apart;
-    // apart by the bounding circles or by the boxes (query.hpp: exact): no
-    // search can then report an overlap (an ellipse with a/b = 1e48 has
-    // defeated it)
+    // apart by the bounding circles or by the boxes (classify.hpp: exact):
+    // no search can then report an overlap, however thin the eggs
     if (apart || boxes_apart(s1, s2, f.T12)) return EGG_OK;
-    const bool circles = s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
+    const PairKind kind = classify_shapes(s1, s2);
+    const bool circles = kind.circles;
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
                         : set.solver == EGG_SOLVER_GSL ? gsl_mtd(s1, s2, f.T12, set)
-                                                       : newton_mtd(s1, s2, f.T12, set);
+                                                       : newton_mtd(s1, s2, f.T12, kind, set);
     int status = r.converged ? EGG_OK : EGG_ENOCONV;
     int evaluations = r.evaluations;
     if (set.solver == EGG_SOLVER_CHECKED && !circles) {
         const MtdResult g = gsl_mtd(s1, s2, f.T12, set);
         evaluations += g.evaluations;
-        if (solvers_disagree(r.depth > 0.0, max2(r.depth, 0.0), g.depth > 0.0, max2(g.depth, 0.0), min2(s1.b, s2.b),
-                             set))
-            status = EGG_EMISMATCH;
+        status = cross_checked(status, mtd_verdict(r), mtd_verdict(g), min2(s1.b, s2.b), set);
     }
     out->status = status;
     out->iterations = evaluations;

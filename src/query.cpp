@@ -5,18 +5,25 @@
 //
 // The hot path, top to bottom:
 //   egg_contact_query (api.cpp: validation)
-//   -> pair_query_impl    bounding circles, frame (frame_of_pair), solver
-//   -> newton_dispatch    shape kinds: circles closed form, else newton_gp<>
-//   -> newton_gp          the pair's starts; deep pairs on to newton_gp_deep
-//                         (out of line), the rest solved here
-//   -> newton_gp_solve    the two searches' objectives and starts
+//   -> pair_query_impl    bounding circles, frame (frame_of_pair)
+//   -> classify           the pair's class and path (classify.hpp): boxes
+//                         first?, same set, GSL, circles, Newton or deep
+//   -> solve              by path: gsl_gp, circles_gp, or newton_gp<> by the
+//                         shape kinds
+//   -> newton_gp          deep pairs on to newton_gp_deep (out of line), the
+//                         rest solved here
+//   -> newton_gp_solve    the two searches' objectives; a SearchRequest made
+//                         into starts and Samples
 //   -> gp_solve           P1, the verdict, P2, the deep and missed-valley checks
-//   -> newton_from        the starts (facing, hint, sampled), the second look
+//   -> newton_from        gather_starts (facing or hint, sampled), search_best
+//                         (the second look), search_valleys (arc-length sampling)
 //   -> newton_minimize    the modified Newton loop (newton.hpp)
 //   -> potential_along    egg B's potential along egg A's boundary (pair.hpp)
 //   <- finish_contact     overlap, normal, global points
-// The batch (batch.cpp) runs the same searches in lock-step (lockstep.hpp)
-// and hands every pair off this common path to pair_query.
+// The batch (batch.cpp) classifies each pair the same way, runs the common
+// path's searches in lock-step (lockstep.hpp, a mirror of newton_from's and
+// newton_minimize's steps for two starts, by design) and hands every other
+// pair to pair_query.
 #include "query.hpp"
 
 #include "gsl_solver.hpp"
@@ -30,15 +37,31 @@ namespace egg {
 namespace {
 
 
-// `samples` asking for starts spaced by arc length (in the other egg's
-// scaled frame), however the boundary is parametrised: a twentieth of its
-// size for the second look when an overlap is certain but hidden
-// (kDenseSamples), a quarter for the check of deep pairs (kDeepSamples),
-// whose valleys are as wide as the other egg.
-constexpr int kDenseSamples = -1;
-constexpr int kDeepSamples = -2;
-inline bool by_arc_length(int samples) { return samples == kDenseSamples || samples == kDeepSamples; }
+// How a search samples its starts beyond the two cheap ones.
+enum class Sampling {
+    kPair,   // the pair's sampled starts (PairKind::samples: none for most pairs)
+    kDense,  // by arc length, a twentieth of the other egg's size apart: the
+             // second look when an overlap is certain but hidden
+    kDeep,   // by arc length, a quarter apart: the check of deep pairs, whose
+             // valleys are as wide as the other egg
+};
 
+// One particular-point search along the searched egg's boundary.
+struct SearchRequest {
+    double ux, uy;  // from its mass centre towards the other egg's, in its frame
+    bool hint;      // (hx, hy) set: a point of its frame near the expected answer
+    double hx, hy;
+    Goal goal;
+    Sampling sampling;
+};
+
+// The starts newton_from samples besides its two: `even` evenly spaced in
+// the boundary parameter, or (arc > 0) spaced by arc length in the other
+// egg's scaled frame, with the lowest sampled valleys searched too.
+struct Samples {
+    int even;
+    double arc;
+};
 
 // A dense search replaces a local one only when clearly lower: equal valleys
 // (a minimum that is not unique) keep the local result, and its bits.
@@ -46,51 +69,47 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
     return dense.g < local.g - 1e-9 * (1.0 + std::fabs(local.g));
 }
 
-// The GP method for one pair, whatever solves the two 1-D searches.
-// search1(hint, hx, hy, ux, uy, goal, samples) gives P1 (in egg 2's frame)
-// and search2(...) gives P2 (in egg 1's frame); u is the direction from the
-// searched egg's mass centre to the other's, in the searched egg's frame,
-// (hx, hy), when hint is set, a point of that frame near which the answer is
-// expected (P1 for search 2, P2 for search 1), and samples a number of
-// sampled starts the search must use at least.
+// The GP method for one pair, whatever solves the two 1-D searches:
+// search1(request) gives P1 (in egg 2's frame), search2(request) P2 (in egg
+// 1's frame).
 // Touching: f2(P1) < 0, or one egg inside the other (a mass centre inside):
 // every case of docs/definitions.md, the same set included, with one search
-// on a near miss.  For `hard` pairs (elongated, or K > 0.9, whose potentials
-// have several valleys) a near miss is confirmed by the second search, and
-// P1 searched again from P2 and a dense sampling if that one finds an overlap
-// (the overlap is then certain, P1 hides in a narrow valley: a rare case,
-// allowed to cost).  `Deep`: the pair is deep (query.hpp's deep_pair, which
-// the caller tested) and the searches can stop in a local minimum (Newton;
-// GSL's grid is global); then its verdict is confirmed by a sampled search,
-// and for the deepest pairs the particular points are checked by sampled
-// searches.  st: the pair's starts and nearnesses (pair_starts).
+// on a near miss.  For `hard` pairs (PairKind::hard: several valleys) a near
+// miss is confirmed by the second search, and P1 searched again from P2 and
+// a dense sampling if that one finds an overlap (the overlap is then
+// certain, P1 hides in a narrow valley: rare, allowed to cost).  `Deep`
+// (Path::kDeep; Newton only: GSL's grid is global): the searches can stop in
+// a local minimum, so a near miss is decided by a sampled search, and with
+// `deep_points` the particular points are checked by sampled searches.
 template <bool Deep, class Search1, class Search2>
-GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard, Search1 search1,
-                  Search2 search2) {
-    const double near21 = st.near21, near12 = st.near12, u1x = st.u1x, u1y = st.u1y, u2x = st.u2x, u2y = st.u2y;
-    const bool centre_in = near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
-    // a verdict near a deep pair is confirmed (a near miss there may be a
-    // missed valley); particular points are checked where a mass centre is
-    // inside the other egg or nearer still (light overlaps hardly ever)
-    const bool deep_points = Deep && min2(near21, near12) < kDeepPointsNearness;
+GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard, bool deep_points,
+                  Search1 search1, Search2 search2) {
+    const double near12 = st.near12;
+    const bool centre_in = st.near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
+    auto from_centre = [&](double ux, double uy, Sampling sampling) {
+        return SearchRequest{ux, uy, false, 0.0, 0.0, goal, sampling};
+    };
+    auto near_point = [&](double ux, double uy, double hx, double hy, Sampling sampling) {
+        return SearchRequest{ux, uy, true, hx, hy, goal, sampling};
+    };
     GpResult r{};
     r.converged = true;
     if (level == Level::kTouching && centre_in) {
         r.touching = true;  // a mass centre inside the other egg: certain, no search
         return r;
     }
-    Minimum m1 = search1(false, 0.0, 0.0, u1x, u1y, goal, 0);
+    Minimum m1 = search1(from_centre(st.u1x, st.u1y, Sampling::kPair));
     r.evaluations = m1.evaluations;
     r.converged = m1.converged;
     r.touching = m1.g < 0.0 || centre_in;
     if (!r.touching && (hard || Deep)) {
-        const Minimum m2 = search2(false, 0.0, 0.0, u2x, u2y, goal, 0);
+        const Minimum m2 = search2(from_centre(st.u2x, st.u2y, Sampling::kPair));
         r.evaluations += m2.evaluations;
         if (m2.g < 0.0) {  // the first search missed the overlap
             r.touching = true;
             if (level == Level::kTouching) return r;
-            const Minimum again = search1(true, m2.X, m2.Y, u1x, u1y, goal, kDenseSamples);
+            const Minimum again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, Sampling::kDense));
             r.evaluations += again.evaluations;
             if (again.g < m1.g) m1 = again;
             r.converged = m1.converged && m2.converged;
@@ -101,7 +120,7 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard
     // sit in a local valley
     const bool decide = Deep && !r.touching, check = deep_points && r.touching && level == Level::kContact;
     if (decide || check) {
-        const Minimum again = search1(false, 0.0, 0.0, u1x, u1y, goal, kDeepSamples);
+        const Minimum again = search1(from_centre(st.u1x, st.u1y, Sampling::kDeep));
         r.evaluations += again.evaluations;
         if (decide ? again.g < m1.g : clearly_lower(again, m1)) m1 = again;
         r.touching = r.touching || m1.g < 0.0;
@@ -110,13 +129,14 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard
     if (!r.touching || level == Level::kTouching) return r;
     r.p1x = m1.X;
     r.p1y = m1.Y;
-    Minimum m2 = search2(true, m1.X, m1.Y, u2x, u2y, goal, 0);
+    Minimum m2 = search2(near_point(st.u2x, st.u2y, m1.X, m1.Y, Sampling::kPair));
     r.evaluations += m2.evaluations;
     // a missed valley is searched for densely (rare); deep pairs search
     // densely anyway
     const bool missed = missed_valley(m1.g, m2.g, near12);
     if (missed || deep_points) {
-        const Minimum again = search2(true, m1.X, m1.Y, u2x, u2y, goal, missed ? kDenseSamples : kDeepSamples);
+        const Minimum again =
+            search2(near_point(st.u2x, st.u2y, m1.X, m1.Y, missed ? Sampling::kDense : Sampling::kDeep));
         r.evaluations += again.evaluations;
         if (missed ? again.g < m2.g : clearly_lower(again, m2)) m2 = again;
     }
@@ -136,8 +156,8 @@ struct AlongBoundary {
     bool suspicious(const P &m) const { return EggB && on_ghost_line(M.KB, m.X); }
     double ghost_line_K() const { return EggB ? M.KB : 0.0; }
     // half-width in t of A's blunt face and its rounded edges, where sampling
-    // needs to be denser than uniform (K > 0.9), else 0
-    double blunt_face_width() const { return EggA && M.KA > 0.9 ? 4.0 * std::sqrt(2.0 * M.qA) : 0.0; }
+    // needs to be denser than uniform (high K), else 0
+    double blunt_face_width() const { return EggA && M.KA > kHighK ? 4.0 * std::sqrt(2.0 * M.qA) : 0.0; }
 };
 
 // The same objective without the stop at a ghost line.
@@ -192,27 +212,43 @@ Minimum ghost_bottom(const Obj &along, Minimum m, const Settings &set, Goal goal
     return m;
 }
 
-// Newton from the best of: two cheap starts, given as directions (x, y) ~
-// (cos t, sin t), and `samples` evenly spaced boundary points (elongated or
-// high-K eggs, whose potential can have several valleys).  A result that did
-// not converge, or stopped on a ghost line, is searched again from the other
-// starts, best first (for the second look, 32 samples at least), and the
-// lowest minimum kept.
+// With sampling by arc length, the lowest sampled valleys other than the
+// best sample's, each searched after the main search (for pairs with
+// valleys of near depth), lowest first.
+struct SampledValleys {
+    static constexpr int kMost = 3;
+    Start valley[kMost];
+    int count;
+
+    void keep(const Start &v) {
+        int k = count < kMost ? count++ : kMost;
+        while (k > 0 && v.e.g < valley[k - 1].e.g) {
+            if (k < kMost) valley[k] = valley[k - 1];
+            --k;
+        }
+        if (k < kMost) valley[k] = v;
+    }
+};
+
+// The starts a search gathers: the best, and the best off the ghost lines
+// otherwise.  (Kept apart from SampledValleys, an array in memory: these
+// two stay in registers.)
 template <class Obj>
-Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, int samples, const Settings &set,
-                    Goal goal) {
-    Start first{}, second{};  // the best start, and the best one off the ghost lines otherwise
-    auto consider = [&](const Start &st) {
+struct StartPool {
+    const Obj &obj;
+    Start first, second;
+
+    void consider(const Start &st) {
         if (st.e.g < first.e.g) {
             if (!obj.suspicious(first.e)) second = first;
             first = st;
         } else if (st.e.g < second.e.g && !obj.suspicious(st.e)) {
             second = st;
         }
-    };
-    auto add = [&](double c, double s) { consider(Start{obj(c, s), c, s}); };
+    }
+    void add(double c, double s) { consider(Start{obj(c, s), c, s}); }
     // n samples from t0 on, h apart
-    auto sample_arc = [&](int n, double t0, double h) {
+    void add_arc(int n, double t0, double h) {
         const double ch = std::cos(h), sh = std::sin(h);
         double sc = std::cos(t0), ss = std::sin(t0);
         for (int i = 0; i < n; ++i) {
@@ -221,20 +257,16 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
             ss = ss * ch + sc * sh;
             sc = t;
         }
-    };
-    // the whole boundary, and (K near 1) the flat blunt face again, which
-    // spans only ~2 sqrt(2 (1 - K)) of t: a uniform grid in t could miss it
-    auto add_samples = [&](int n) {
-        sample_arc(n, 0.0, kTwoPi / n);
+    }
+    // n even samples of the whole boundary, and (high K) the flat blunt face
+    // again, which spans only ~2 sqrt(2 (1 - K)) of t: an even grid can miss it
+    void add_even(int n) {
+        add_arc(n, 0.0, kTwoPi / n);
         const double w = obj.blunt_face_width();
-        if (w > 0.0) sample_arc(17, kPi - w, w / 8.0);
-    };
-    // (dense: the lowest sampled valleys other than the best sample's, each
-    // searched after the main search, for pairs with valleys of near depth)
-    constexpr int kValleys = 3;
-    Start valley[kValleys];
-    int nvalleys = 0;
-    auto add_dense = [&](double spacing) {
+        if (w > 0.0) add_arc(17, kPi - w, w / 8.0);
+    }
+    // samples `spacing` apart by arc length, keeping the sampled valleys
+    void add_by_arc_length(double spacing, SampledValleys *valleys) {
         double sc = 1.0, ss = 0.0, t = 0.0;
         Start before{}, last{};  // the two samples before this one
         before.e.g = last.e.g = HUGE_VAL;
@@ -242,15 +274,7 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
             const Start now{obj(sc, ss), sc, ss};
             consider(now);
             const double speed = norm2(now.e.X1, now.e.Y1);
-            if (last.e.g < before.e.g && last.e.g <= now.e.g) {
-                // a sampled valley: keep the kValleys lowest, lowest first
-                int k = nvalleys < kValleys ? nvalleys++ : kValleys;
-                while (k > 0 && last.e.g < valley[k - 1].e.g) {
-                    if (k < kValleys) valley[k] = valley[k - 1];
-                    --k;
-                }
-                if (k < kValleys) valley[k] = last;
-            }
+            if (last.e.g < before.e.g && last.e.g <= now.e.g) valleys->keep(last);
             before = last;
             last = now;
             // (at least 2 pi / 4000: the 4096 samples cover the whole boundary)
@@ -260,40 +284,55 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
             ss = ss * ch + c0 * sh;
             t += h;
         }
-    };
-    double c, s;
-    unit(x1, y1, &c, &s);
-    first = Start{obj(c, s), c, s};
-    second.e.g = HUGE_VAL;
-    // A first start already inside the other egg is in the basin of the
-    // overlap (a light overlap has one), and one from which Newton takes a
-    // short step towards a minimum is near one: the other starts are for the
-    // rest, and for pairs with several valleys.
-    if (!(first.e.g < 0.0 || near_minimum(first.e)) || samples != 0) {
-        unit(x2, y2, &c, &s);
-        if (c != first.c || s != first.s) add(c, s);
-        if (by_arc_length(samples)) add_dense(samples == kDenseSamples ? 0.05 : 0.25);
-        else if (samples > 0) add_samples(samples);
     }
-    auto best_start = [&]() {
-        Minimum m = newton_minimize(obj, first.e, first.c, first.s, set.tol, set.max_iter, goal);
-        if (m.converged && !obj.suspicious(m)) return m;
-        first.e.g = -HUGE_VAL;              // used: only `second` takes new starts now
-        if (samples < 32) add_samples(32);  // the second look: more starts
-        if (!(second.e.g < HUGE_VAL)) return m;
-        Minimum m2 = newton_minimize(obj, second.e, second.c, second.s, set.tol, set.max_iter, goal);
-        m2.evaluations += m.evaluations;
-        // A search that stopped on a ghost line has a minimum >= 1/K^2 - 1 > 0
-        // there; its exact place does not matter (no contact comes from it).
-        if (m2.g < m.g || (!m.converged && m2.converged && m2.g <= m.g)) return m2;
-        m.evaluations = m2.evaluations;
-        return m;
-    };
-    Minimum m = best_start();
-    if (!by_arc_length(samples)) return m;
+};
+
+// Phase 1: the first start, then the others.  A first start already inside
+// the other egg is in the basin of the overlap (a light overlap has one),
+// and one from which Newton takes a short step towards a minimum is near
+// one: the other starts are for the rest, and for pairs with several valleys.
+template <class Obj>
+void gather_starts(StartPool<Obj> &pool, const TwoStarts &two, Samples smp, SampledValleys *valleys) {
+    double c, s;
+    unit(two.x1, two.y1, &c, &s);
+    pool.first = Start{pool.obj(c, s), c, s};
+    pool.second.e.g = HUGE_VAL;
+    const bool in_basin = pool.first.e.g < 0.0 || near_minimum(pool.first.e);
+    if (in_basin && smp.even == 0 && !(smp.arc > 0.0)) return;
+    unit(two.x2, two.y2, &c, &s);
+    if (c != pool.first.c || s != pool.first.s) pool.add(c, s);
+    if (smp.arc > 0.0) pool.add_by_arc_length(smp.arc, valleys);
+    else if (smp.even > 0) pool.add_even(smp.even);
+}
+
+// Phase 2: Newton from the best start.  A result that did not converge, or
+// stopped on a ghost line, is searched again from the best other start (the
+// second look: 32 even samples at least), and the lower minimum kept.
+template <class Obj>
+Minimum search_best(StartPool<Obj> &pool, Samples smp, const Settings &set, Goal goal) {
+    const Obj &obj = pool.obj;
+    Minimum m = newton_minimize(obj, pool.first.e, pool.first.c, pool.first.s, set.tol, set.max_iter, goal);
+    if (m.converged && !obj.suspicious(m)) return m;
+    pool.first.e.g = -HUGE_VAL;  // used: only `second` takes new starts now
+    if (smp.even < 32) pool.add_even(32);
+    if (!(pool.second.e.g < HUGE_VAL)) return m;
+    Minimum m2 = newton_minimize(obj, pool.second.e, pool.second.c, pool.second.s, set.tol, set.max_iter, goal);
+    m2.evaluations += m.evaluations;
+    // A search that stopped on a ghost line has a minimum >= 1/K^2 - 1 > 0
+    // there; its exact place does not matter (no contact comes from it).
+    if (m2.g < m.g || (!m.converged && m2.converged && m2.g <= m.g)) return m2;
+    m.evaluations = m2.evaluations;
+    return m;
+}
+
+// Phase 3 (sampling by arc length): the bottom of a ghost-line valley, and
+// the other sampled valleys, each kept when clearly lower.
+template <class Obj>
+Minimum search_valleys(const Obj &obj, const SampledValleys &valleys, Minimum m, const Settings &set, Goal goal) {
     m = ghost_bottom(obj, m, set, goal);
-    for (int k = 0; k < nvalleys; ++k) {
-        Minimum v = newton_minimize(obj, valley[k].e, valley[k].c, valley[k].s, set.tol, set.max_iter, goal);
+    for (int k = 0; k < valleys.count; ++k) {
+        const Start &v0 = valleys.valley[k];
+        Minimum v = newton_minimize(obj, v0.e, v0.c, v0.s, set.tol, set.max_iter, goal);
         v = ghost_bottom(obj, v, set, goal);
         v.evaluations += m.evaluations;
         m.evaluations = v.evaluations;
@@ -302,11 +341,23 @@ Minimum newton_from(const Obj &obj, double x1, double y1, double x2, double y2, 
     return m;
 }
 
+// Newton along obj from two cheap starts, given as directions (x, y) ~
+// (cos t, sin t), and the samples asked for.
+template <class Obj>
+Minimum newton_from(const Obj &obj, const TwoStarts &two, Samples smp, const Settings &set, Goal goal) {
+    StartPool<Obj> pool{obj, {}, {}};
+    SampledValleys valleys;
+    valleys.count = 0;
+    gather_starts(pool, two, smp, &valleys);
+    const Minimum m = search_best(pool, smp, set, goal);
+    return smp.arc > 0.0 ? search_valleys(obj, valleys, m, set, goal) : m;
+}
+
 
 // The Newton GP solve, for deep pairs (Deep) or the others.
 template <bool Egg1, bool Egg2, bool Deep>
 GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
-                         const PairStarts &st, Level level, const Settings &set, int samples) {
+                         const PairStarts &st, int samples, bool deep_points, Level level, const Settings &set) {
     const AlongBoundary<Egg1, Egg2> along1{CurveMap(s1, s2, T12)};
     const AlongBoundary<Egg2, Egg1> along2{CurveMap(s2, s1, T21)};
     // Starts (query.hpp): with a hint point, the boundary point it projects
@@ -314,52 +365,39 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
     // point, then the point in direction u.
     // (The searches work in the other egg's scaled frame; their points come
     // back in its plain frame.)
-    auto starts = [&](const egg_shape &A, const egg_shape &B, const auto &along, bool hint, double hx, double hy,
-                      double ux, double uy, Goal goal, int at_least) {
-        const int n = by_arc_length(at_least) ? at_least : (samples > at_least ? samples : at_least);
-        // (two call sites: GCC inlines each into the hot clone; one call with
-        // either pair of starts costs 7% more instructions on light overlaps)
-        Minimum m;
-        if (hint) {
-            const TwoStarts st = hint_starts(A, hx, hy, ux, uy);
-            m = newton_from(along, st.x1, st.y1, st.x2, st.y2, n, set, goal);
-        } else {
-            const TwoStarts st = facing_starts(A, ux, uy);
-            m = newton_from(along, st.x1, st.y1, st.x2, st.y2, n, set, goal);
-        }
+    auto search = [&](const egg_shape &A, const egg_shape &B, const auto &along, const SearchRequest &q) {
+        const Samples smp{q.sampling == Sampling::kPair ? samples : 0,
+                          q.sampling == Sampling::kDense ? 0.05 : q.sampling == Sampling::kDeep ? 0.25 : 0.0};
+        // (two call sites, each inlined into the hot clone: one call taking
+        // either pair of starts costs light overlaps more)
+        Minimum m = q.hint ? newton_from(along, hint_starts(A, q.hx, q.hy, q.ux, q.uy), smp, set, q.goal)
+                           : newton_from(along, facing_starts(A, q.ux, q.uy), smp, set, q.goal);
         m.X *= B.a;
         m.Y *= B.b;
         return m;
     };
-    auto search1 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal, int at_least) {
-        return starts(s1, s2, along1, hint, hx, hy, ux, uy, goal, at_least);
-    };
-    auto search2 = [&](bool hint, double hx, double hy, double ux, double uy, Goal goal, int at_least) {
-        return starts(s2, s1, along2, hint, hx, hy, ux, uy, goal, at_least);
-    };
-    return gp_solve<Deep>(T12, st, level, samples > 0, search1, search2);
+    auto search1 = [&](const SearchRequest &q) { return search(s1, s2, along1, q); };
+    auto search2 = [&](const SearchRequest &q) { return search(s2, s1, along2, q); };
+    return gp_solve<Deep>(T12, st, level, samples != 0, deep_points, search1, search2);
 }
 
-// Deep pairs (query.hpp's deep_pair), out of line: their sampled searches,
-// inlined into the hot clone beside the light pairs' searches, cost those
-// registers (5% more instructions on a light ellipse pair, 1% on an egg).
+// Deep pairs, out of line: their sampled searches, inlined into the hot
+// clone beside the other pairs' searches, would cost those registers.
 // Cloned and flattened on its own (EGG_SIDE_CLONES), the deep solve gets
-// registers of its own too: a packed scene's pairs cost 28% fewer
-// instructions than inlined.
+// registers of its own and the hot path's code.
 template <bool Egg1, bool Egg2>
 EGG_SIDE_CLONES GpResult newton_gp_deep(const egg_shape &s1, const egg_shape &s2, const Frame &T12,
-                                        const Frame &T21, const PairStarts &st, Level level, const Settings &set,
-                                        int samples) {
-    return newton_gp_solve<Egg1, Egg2, true>(s1, s2, T12, T21, st, level, set, samples);
+                                        const Frame &T21, const PairStarts &st, int samples, bool deep_points,
+                                        Level level, const Settings &set) {
+    return newton_gp_solve<Egg1, Egg2, true>(s1, s2, T12, T21, st, samples, deep_points, level, set);
 }
 
 template <bool Egg1, bool Egg2>
-GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, const Settings &set,
-                   int samples) {
-    const Frame T21 = T12.inverse();
-    const PairStarts st = pair_starts(s1, s2, T12, T21);
-    if (deep_pair(st.near21, st.near12)) return newton_gp_deep<Egg1, Egg2>(s1, s2, T12, T21, st, level, set, samples);
-    return newton_gp_solve<Egg1, Egg2, false>(s1, s2, T12, T21, st, level, set, samples);
+GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const PairClass &c,
+                   const SearchSetup &u, Level level, const Settings &set) {
+    if (c.path == Path::kDeep)
+        return newton_gp_deep<Egg1, Egg2>(s1, s2, T12, u.T21, u.st, c.kind.samples, c.deep_points, level, set);
+    return newton_gp_solve<Egg1, Egg2, false>(s1, s2, T12, u.T21, u.st, c.kind.samples, false, level, set);
 }
 
 // Two circles: the particular points lie on the line of centres.
@@ -373,17 +411,6 @@ GpResult circles_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12) 
     r.p2x = c.p2x;
     r.p2y = c.p2y;
     return r;
-}
-
-GpResult newton_dispatch(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level,
-                         const Settings &set, int samples) {
-    const bool e1 = s1.kind == EGG_KIND_EGG, e2 = s2.kind == EGG_KIND_EGG;
-    if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) return circles_gp(s1, s2, T12);
-    if (e1)
-        return e2 ? newton_gp<true, true>(s1, s2, T12, level, set, samples)
-                  : newton_gp<true, false>(s1, s2, T12, level, set, samples);
-    return e2 ? newton_gp<false, true>(s1, s2, T12, level, set, samples)
-              : newton_gp<false, false>(s1, s2, T12, level, set, samples);
 }
 
 // ---- the GSL path: its own chain rule, t-parametrised, global grid ----
@@ -417,7 +444,7 @@ int gsl_samples(const egg_shape &A, const egg_shape &B) {
     // ... and for K near 1, some 40 samples across the flat blunt face, which
     // spans only 2 sqrt(2 (1 - K)) of t
     const double face = 90.0 / std::sqrt(1.0 - max2(A.K, B.K));
-    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size) + (max2(A.K, B.K) > 0.9 ? face : 0.0);
+    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size) + (max2(A.K, B.K) > kHighK ? face : 0.0);
     return n > 8192.0 ? 8192 : static_cast<int>(n);
 }
 
@@ -428,22 +455,22 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     const Objective1D f1{&gsl_pair_value, &gsl_pair_slope, &ctx1};
     const Objective1D f2{&gsl_pair_value, &gsl_pair_slope, &ctx2};
     const int n = gsl_samples(s1, s2);
-    auto search1 = [&](bool, double, double, double, double, Goal, int) {
-        return gsl_minimize(f1, n, gsl_tolerance(set), set.tol, set.max_iter);
-    };
-    auto search2 = [&](bool, double, double, double, double, Goal, int) {
-        return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter);
-    };
-    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, false, search1, search2);
+    auto search1 = [&](const SearchRequest &) { return gsl_minimize(f1, n, gsl_tolerance(set), set.tol, set.max_iter); };
+    auto search2 = [&](const SearchRequest &) { return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter); };
+    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, false, false, search1, search2);
 }
 
-
-
-// Either solver, on a given frame.
-GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T, Level level, const Settings &set,
-               int solver) {
-    return solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T, level, set)
-                                    : newton_dispatch(s1, s2, T, level, set, start_samples(s1, s2));
+// The particular points along the pair's path (any but kApart and kSameSet).
+GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const PairClass &c, const SearchSetup &u,
+               Level level, const Settings &set) {
+    if (c.path == Path::kGsl) return gsl_gp(s1, s2, T12, level, set);
+    if (c.path == Path::kCircles) return circles_gp(s1, s2, T12);
+    const bool e1 = s1.kind == EGG_KIND_EGG, e2 = s2.kind == EGG_KIND_EGG;
+    if (e1)
+        return e2 ? newton_gp<true, true>(s1, s2, T12, c, u, level, set)
+                  : newton_gp<true, false>(s1, s2, T12, c, u, level, set);
+    return e2 ? newton_gp<false, true>(s1, s2, T12, c, u, level, set)
+              : newton_gp<false, false>(s1, s2, T12, c, u, level, set);
 }
 
 // The normal (in egg 2's frame, from 1 to 2) when P1 - P2 is below h_small,
@@ -466,13 +493,16 @@ EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, con
     deeper.ox += (h_small - h) * cx;
     deeper.oy += (h_small - h) * cy;
     const int solver = set.solver == EGG_SOLVER_GSL ? EGG_SOLVER_GSL : EGG_SOLVER_NEWTON;
-    const GpResult d = solve(s1, s2, deeper, Level::kContact, set, solver);
+    SearchSetup u;
+    const PairClass c = classify(s1, s2, deeper, Level::kContact, solver, &u);
+    const bool searched = c.path != Path::kApart && c.path != Path::kSameSet;  // (both impossible, overlapping)
+    const GpResult d = searched ? solve(s1, s2, deeper, c, u, Level::kContact, set) : GpResult{};
     *evaluations += d.evaluations;
     *nx = cx;
     *ny = cy;
     if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) {
-        // (scaled first: a difference of points 1e-185 apart, beside a
-        // needle 1e30 long, squares to a subnormal and unit() would lose it)
+        // (scaled first: the difference of two points very close beside a
+        // long needle can square to a subnormal, which unit() would lose)
         unit_scaled(d.p1x - d.p2x, d.p1y - d.p2y, nx, ny);
     }
 }
@@ -487,7 +517,7 @@ EGG_INLINE int finish_contact(const egg_shape &s1, const egg_shape &s2, const eg
     double nx = r.p1x - r.p2x, ny = r.p1y - r.p2y, ux, uy;
     const double h = norm2(nx, ny);
     const double h_small = 1e-7 * min2(min2(s1.a, s1.b), min2(s2.a, s2.b));
-    if (s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE) {
+    if (both_circles(s1, s2)) {
         // P1 - P2 lies on the line of centres, but as a difference of two
         // points it cancels at small overlaps: the line itself, exact (from
         // egg 1's centre, T12's offset, towards egg 2's, the origin)
@@ -500,6 +530,26 @@ EGG_INLINE int finish_contact(const egg_shape &s1, const egg_shape &s2, const eg
     out->overlap = h;
     write_points(s2, q2, f, ux, uy, r.p1x, r.p1y, r.p2x, r.p2y, out);
     return status;
+}
+
+// The same set (kContact): P1 = P2 = egg 1's pointed tip, the normal along
+// its axis (docs/definitions.md).
+int same_set_contact(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
+                     egg_contact *out) {
+    out->touching = 1;
+    double px, py;
+    f.T12.apply(s1.a, 0.0, &px, &py);
+    to_global(s2, q2, f.c2, f.sn2, px, py, out->p1);
+    out->p2[0] = out->point[0] = out->p1[0];
+    out->p2[1] = out->point[1] = out->p1[1];
+    out->normal[0] = f.c1;
+    out->normal[1] = f.sn1;
+    return EGG_OK;
+}
+
+// EGG_SOLVER_CHECKED compares verdicts and overlaps (0 when apart).
+Verdict gp_verdict(const GpResult &r) {
+    return Verdict{r.touching, norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching};
 }
 
 EGG_INLINE bool frame_of_pair(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
@@ -524,42 +574,17 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     PairFrame f;
     if (!frame_of_pair(s1, q1, s2, q2, &f)) return EGG_OK;
     const Frame &T12 = f.T12;
-    // Needles (a/b beyond 1e6, to 1e100) are thinner than the rounding of
-    // the boundary parameter can resolve along them, and a blunt face flat to
-    // 1 - K below 1e-9 leaves the potential near it rounding noise: their
-    // searches can report anything, so the boxes (exact) settle what they
-    // can first, as in the batch.  (Such shapes are sampled, as elongated
-    // and K > 0.9 eggs are: for the others, one compare.)
-    const bool circles = s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
-    const int samples = circles ? 0 : start_samples(s1, s2);
-    if (samples != 0 && (max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK) &&
-        boxes_apart(s1, s2, T12))
-        return EGG_OK;
-
-    // (for kTouching the containment test covers the same set)
-    if (level == Level::kContact && same_set(s1, s2, T12)) {
-        out->touching = 1;
-        // P1 = P2 = egg 1's pointed tip; normal along its axis
-        double px, py;
-        T12.apply(s1.a, 0.0, &px, &py);
-        to_global(s2, q2, f.c2, f.sn2, px, py, out->p1);
-        out->p2[0] = out->point[0] = out->p1[0];
-        out->p2[1] = out->point[1] = out->p1[1];
-        out->normal[0] = f.c1;
-        out->normal[1] = f.sn1;
-        return EGG_OK;
-    }
-
-    const GpResult r = set.solver == EGG_SOLVER_GSL ? gsl_gp(s1, s2, T12, level, set)
-                                                    : newton_dispatch(s1, s2, T12, level, set, samples);
+    SearchSetup u;
+    const PairClass c = classify(s1, s2, T12, level, set.solver, &u);
+    if (c.path == Path::kApart) return EGG_OK;
+    if (c.path == Path::kSameSet) return same_set_contact(s1, s2, q2, f, out);
+    const GpResult r = solve(s1, s2, T12, c, u, level, set);
     int status = r.converged ? EGG_OK : EGG_ENOCONV;
     int evaluations = r.evaluations;
-    if (set.solver == EGG_SOLVER_CHECKED) {
+    if (c.cross_check) {
         const GpResult g = gsl_gp(s1, s2, T12, level, set);
         evaluations += g.evaluations;
-        const double ov_n = norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching;
-        const double ov_g = norm2(g.p1x - g.p2x, g.p1y - g.p2y) * g.touching;
-        if (solvers_disagree(r.touching, ov_n, g.touching, ov_g, min2(s1.b, s2.b), set)) status = EGG_EMISMATCH;
+        status = cross_checked(status, gp_verdict(r), gp_verdict(g), min2(s1.b, s2.b), set);
     }
     out->touching = r.touching;
     out->status = status;
@@ -596,12 +621,16 @@ EGG_COLD int wall_unformable(egg_contact *out) {
     return EGG_EINVAL;
 }
 
+// (the height's minimum: below 0, the overlap)
+Verdict wall_verdict(const Minimum &m) { return Verdict{m.g < 0.0, m.g < 0.0 ? -m.g : 0.0}; }
+
 template <bool IsEgg>
 Minimum wall_newton(const egg_shape &s, double vx, double vy, double w0, const Settings &set) {
     const WallHeight<IsEgg> h{s, vx, vy, w0};
     // start: the ellipse's support point along -v (the height is unimodal
     // along a convex curve: no samples needed)
-    return newton_from(h, -s.a * vx, -s.b * vy, -s.a * vx, -s.b * vy, 0, set, Goal::kMinimum);
+    const TwoStarts two{-s.a * vx, -s.b * vy, -s.a * vx, -s.b * vy};
+    return newton_from(h, two, Samples{0, 0.0}, set, Goal::kMinimum);
 }
 
 // The wall query, cloned as the pair query is, and internal for the same reason.
@@ -637,8 +666,7 @@ EGG_HOT_CLONES int wall_impl(const egg_shape &s, const egg_pose &q, const double
     if (set.solver == EGG_SOLVER_CHECKED) {
         const Minimum g = gsl_minimize(f, 128, gsl_tolerance(set), set.tol, set.max_iter);
         evaluations += g.evaluations;
-        const double ov_n = m.g < 0.0 ? -m.g : 0.0, ov_g = g.g < 0.0 ? -g.g : 0.0;
-        if (solvers_disagree(m.g < 0.0, ov_n, g.g < 0.0, ov_g, s.b, set)) status = EGG_EMISMATCH;
+        status = cross_checked(status, wall_verdict(m), wall_verdict(g), s.b, set);
     }
     out->iterations = evaluations;
     out->status = status;

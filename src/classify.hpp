@@ -1,0 +1,203 @@
+// What kind of pair this is, decided once: every choice of path that the
+// pair query, the depth query and the batch make reads the facts below, and
+// every threshold behind them is named here.
+#pragma once
+
+#include "eggcontact.h"
+#include "pair.hpp"
+
+#include <cmath>
+
+namespace egg {
+
+enum class Level {
+    kTouching,  // yes/no only: stop as soon as it is certain
+    kContact,   // particular points, overlap, point, normal
+    kDepth,     // the true depth (penetration_query)
+};
+
+// ---- thresholds ----
+
+// Beyond this aspect ratio the GP potential along the other egg's boundary
+// can hold a valley at each place where one egg passes the other, narrower
+// than the two cheap starts tell apart: the searches sample their starts.
+constexpr double kElongatedAspect = 3.0;
+// (sampled starts grow with the aspect ratio up to this one, then stay)
+constexpr double kMostSampledAspect = 64.0;
+// Beyond this K the blunt end is nearly flat: the potential is nearly flat
+// behind it (GP), its normals bunch at the face's corners (depth), and a
+// uniform grid in the boundary parameter can step over the face.
+constexpr double kHighK = 0.9;
+constexpr int kHighKSamples = 32;  // the GP searches' sampled starts at high K, at least
+// Beyond this aspect ratio the boundary parameter cannot resolve the other
+// egg along a needle, and beyond this K the potential near the face is
+// rounding noise: the GP queries test the boxes (exact) first.
+constexpr double kNeedleAspect = 1e6;
+constexpr double kFlatFaceK = 1.0 - 1e-9;
+// A pair is deep when a mass centre lies inside the other egg or near it:
+// its nearness (below) under kDeepNearness, within about 1.2 of the egg's
+// radii.  Only there can the potential along a boundary hold several valleys
+// that the cheap starts cannot tell apart (a small egg at a large one's
+// side, an elongated egg's tip at another's flank).  Under
+// kDeepPointsNearness (within about 1.07 of the radii, a centre inside
+// included) the particular points are checked too.
+constexpr double kDeepNearness = 0.5;
+constexpr double kDeepPointsNearness = 0.15;
+// The depth query's light pairs: a first depth below kLightDepth of the
+// smallest half-axis, where one egg's sampled directions find the valley and
+// show that no other is lower.
+constexpr double kLightDepth = 0.2;
+
+// ---- facts of one shape, and of two ----
+
+inline bool is_high_k(const egg_shape &s) { return s.K > kHighK; }
+inline bool both_circles(const egg_shape &s1, const egg_shape &s2) {
+    return s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
+}
+
+// Sampled starts of each GP search: for elongated pairs 8 per unit of the
+// larger aspect ratio, for high K at least kHighKSamples; 0 for the rest.
+inline int start_samples(const egg_shape &A, const egg_shape &B) {
+    const double r = min2(max2(A.aspect, B.aspect), kMostSampledAspect);
+    const int n = r <= kElongatedAspect ? 0 : 8 * static_cast<int>(std::ceil(r));
+    return max2(A.K, B.K) > kHighK && n < kHighKSamples ? kHighKSamples : n;
+}
+
+// How near a point of sh's frame is to the egg, for the test of deep pairs:
+// the potential, but with the factor 1 + kx held at its least value on the
+// egg, 1 - K, behind the blunt end, so that it grows with |y| there instead
+// of opening into the ghost zones.  Below 0 exactly at the interior points
+// (docs/definitions.md); equal to the potential wherever x >= -a.
+inline double nearness(const egg_shape &sh, double x, double y) {
+    const double L = max2(1.0 + sh.K_over_a * x, 1.0 - sh.K);
+    return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
+}
+
+// Same shape at the same pose (an ellipse also turned by pi, a circle turned
+// by anything): both minima are 0 and the particular points are anywhere.
+inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
+    if (s1.a != s2.a || s1.b != s2.b || s1.K != s2.K) return false;
+    const double eps = 1e-15;
+    if (std::fabs(T.ox) > eps * s1.a || std::fabs(T.oy) > eps * s1.a) return false;
+    if (s1.kind == EGG_KIND_CIRCLE) return true;
+    if (std::fabs(T.r10) > eps) return false;
+    return T.r00 > 0.0 || s1.kind == EGG_KIND_ELLIPSE;
+}
+
+// The boxes [-a, a] x [-bmax, bmax] about the two eggs' geometric centres
+// (each egg lies in its own): separated along one of their four axes, the
+// eggs are apart.  Exact, and cheap next to a search: the batch and the
+// depth query run it on every pair that passes the bounding circles; the GP
+// pair queries, mostly asked about touching pairs, only where it guards a
+// search (PairKind::boxes_first).  Two circles skip it: their circles are
+// exact.  bmax comes from its closed form (recovering it from rmax, the box
+// corner's distance, cancels when b is below the rounding of a); the margin,
+// far above the rounding of T12, keeps every pair that touches to within
+// 1e-12 of the sizes.
+inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    if (both_circles(s1, s2)) return false;
+    const double h1 = widest_halfwidth(s1.b, s1.K), h2 = widest_halfwidth(s2.b, s2.K);
+    const double margin = 1e-12 * (s1.a + s2.a + h1 + h2);
+    const double ac = std::fabs(T12.r00), as = std::fabs(T12.r10);  // |cos|, |sin| of the relative angle
+    // along egg 2's axes: egg 1's centre is T12's offset
+    if (std::fabs(T12.ox) > s2.a + s1.a * ac + h1 * as + margin) return true;
+    if (std::fabs(T12.oy) > h2 + s1.a * as + h1 * ac + margin) return true;
+    // along egg 1's axes: the offset turned back into egg 1's frame
+    const double u = T12.r00 * T12.ox + T12.r10 * T12.oy, v = T12.r01 * T12.ox + T12.r11 * T12.oy;
+    if (std::fabs(u) > s1.a + s2.a * ac + h2 * as + margin) return true;
+    return std::fabs(v) > h1 + s2.a * as + h2 * ac + margin;
+}
+
+// What the two shapes alone decide (no pose).
+struct PairKind {
+    bool circles;      // both circles: closed forms
+    bool high_k;       // either egg's K above kHighK
+    int samples;       // sampled starts of each GP search (elongated or high K), else 0
+    bool boxes_first;  // a needle or a flat face: the GP queries test the boxes first
+    bool hard() const { return samples != 0; }
+};
+
+inline PairKind classify_shapes(const egg_shape &s1, const egg_shape &s2) {
+    PairKind k{};
+    k.circles = both_circles(s1, s2);
+    if (k.circles) return k;  // (K = 0, a = b: nothing more to decide)
+    k.high_k = max2(s1.K, s2.K) > kHighK;
+    k.samples = start_samples(s1, s2);
+    k.boxes_first = k.samples != 0 && (max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK);
+    return k;
+}
+
+// What the particular-point searches start from: each mass centre's
+// nearness to the other egg, and the directions between the centres.
+struct PairStarts {
+    double near21, near12;  // egg 2's mass centre's nearness to egg 1, and the reverse
+    double u1x, u1y;        // from egg 1's mass centre towards egg 2's, in egg 1's frame
+    double u2x, u2y;        // and the reverse, in egg 2's frame
+};
+
+inline PairStarts pair_starts(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21) {
+    // the mass centres (xc, 0): egg 2's in egg 1's frame, egg 1's in egg 2's
+    const double c2x = T21.r00 * s2.xc + T21.ox, c2y = T21.r10 * s2.xc + T21.oy;
+    const double c1x = T12.r00 * s1.xc + T12.ox, c1y = T12.r10 * s1.xc + T12.oy;
+    return PairStarts{nearness(s1, c2x, c2y), nearness(s2, c1x, c1y), c2x - s1.xc, c2y, c1x - s2.xc, c1y};
+}
+
+inline bool is_deep(const PairStarts &st) { return min2(st.near21, st.near12) < kDeepNearness; }
+inline bool has_deep_points(const PairStarts &st) { return min2(st.near21, st.near12) < kDeepPointsNearness; }
+
+// The way a GP pair query (kTouching or kContact) goes.
+enum class Path {
+    kApart,    // the boxes settled it (boxes_first pairs)
+    kSameSet,  // kContact on the same set: no search (the tip, by convention)
+    kGsl,      // GSL's global grid
+    kCircles,  // two circles, closed form
+    kNewton,   // Newton, with PairKind::samples sampled starts (hard pairs) or none
+    kDeep,     // Newton on a deep pair: its verdict (and its deepest points) confirmed by sampled searches
+};
+
+struct PairClass {
+    PairKind kind;
+    Path path;
+    bool cross_check;  // EGG_SOLVER_CHECKED: GSL runs after the Newton path
+    bool deep_points;  // (kDeep) the particular points are checked too
+};
+
+// The common path: Newton from the two cheap starts alone, no cross-check.
+// The batch runs these pairs' searches in lock-step (batch.cpp), the same
+// steps as the pair query takes on them.
+inline bool on_common_path(const PairClass &c) { return c.path == Path::kNewton && !c.kind.hard() && !c.cross_check; }
+
+// What the classification computes on the way and the Newton searches
+// start from (kNewton, kDeep).  (Apart from PairClass, which then
+// stays in registers: this one is read through references.)
+struct SearchSetup {
+    Frame T21;  // egg 2's frame into egg 1's
+    PairStarts st;
+};
+
+// The pair's class, from its frame T12 (egg 1's into egg 2's).
+inline PairClass classify(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Level level, int solver,
+                          SearchSetup *setup) {
+    PairClass c;
+    c.kind = classify_shapes(s1, s2);
+    c.cross_check = solver == EGG_SOLVER_CHECKED;
+    c.deep_points = false;
+    if (c.kind.boxes_first && boxes_apart(s1, s2, T12)) {
+        c.path = Path::kApart;
+    } else if (level == Level::kContact && same_set(s1, s2, T12)) {
+        c.path = Path::kSameSet;
+    } else if (solver == EGG_SOLVER_GSL) {
+        c.path = Path::kGsl;
+    } else if (c.kind.circles) {
+        c.path = Path::kCircles;
+    } else {
+        setup->T21 = T12.inverse();
+        setup->st = pair_starts(s1, s2, T12, setup->T21);
+        const bool deep = is_deep(setup->st);
+        c.path = deep ? Path::kDeep : Path::kNewton;
+        c.deep_points = deep && has_deep_points(setup->st);
+    }
+    return c;
+}
+
+}  // namespace egg
