@@ -28,6 +28,8 @@ module eggcontact
   integer(c_int), parameter, public :: EGG_SOLVER_NEWTON = 0, EGG_SOLVER_GSL = 1, EGG_SOLVER_CHECKED = 2
   ! shape kinds
   integer(c_int), parameter, public :: EGG_KIND_CIRCLE = 1, EGG_KIND_ELLIPSE = 2, EGG_KIND_EGG = 3
+  ! the largest max_iter accepted
+  integer(c_int), parameter, public :: EGG_MAX_ITER_LIMIT = 100000
 
   type, bind(C), public :: egg_shape
     real(c_double) :: a, b, K

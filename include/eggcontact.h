@@ -79,10 +79,14 @@ typedef struct egg_pose {
     double x, y, theta;
 } egg_pose;
 
+/* The largest egg_options.max_iter accepted (no setting can make a query run away). */
+#define EGG_MAX_ITER_LIMIT 100000
+
 /* Solver options.  Start from egg_options_default. */
 typedef struct egg_options {
     int solver;          /* EGG_SOLVER_NEWTON, EGG_SOLVER_GSL or EGG_SOLVER_CHECKED */
-    int max_iter;        /* iterations allowed to one particular-point search (1 to 100000) */
+    int max_iter;        /* iterations allowed to one particular-point search
+                            (1 to EGG_MAX_ITER_LIMIT) */
     double tol;          /* convergence tolerance on the boundary parameter t (rad, > 0;
                             above 0.1 taken as 0.1) */
     double check_tol;    /* EGG_SOLVER_CHECKED: largest overlap difference accepted,

@@ -15,6 +15,7 @@
 #include "pair.h"
 
 namespace LAMMPS_NS {
+class Error;
 class FixPropertyAtom;
 }
 
@@ -96,6 +97,14 @@ private:
 // MPI_Abort, so a screen that is a pipe or a file loses it.  This one
 // flushes it to the screen (stderr on ranks without one) and to the log.
 [[noreturn]] void stop_one(LAMMPS_NS::LAMMPS *lmp, const char *file, int line, const std::string &msg);
+
+// What a number given to a style may be.
+enum class NumberRange { kFinite, kNonNegative, kPositive };
+
+// The one parser of the styles' numbers: the whole of `text` a finite
+// number in `range`, else an error on every rank (they all read the same
+// input) naming `what` (the style and its argument) and the text.
+double parse_number(LAMMPS_NS::Error *error, const std::string &what, const char *text, NumberRange range);
 
 // Finds pair_style egg (the shapes and the force law) or stops with an error
 // naming the caller.

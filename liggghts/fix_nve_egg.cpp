@@ -32,10 +32,7 @@ FixNVEEgg::FixNVEEgg(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
     extlist = extensive_;
     for (int iarg = 3; iarg < narg; iarg += 2) {
         if (std::strcmp(arg[iarg], "density") == 0 && iarg + 1 < narg) {
-            char *end = nullptr;
-            density_ = std::strtod(arg[iarg + 1], &end);
-            if (end == arg[iarg + 1] || *end != '\0' || !(density_ > 0.0) || !std::isfinite(density_))
-                error->all(FLERR, "fix nve/egg: density must be a positive number (mass per area)");
+            density_ = parse_number(error, "fix nve/egg: density (mass per area)", arg[iarg + 1], NumberRange::kPositive);
         } else {
             const std::string msg = std::string("fix nve/egg: unknown keyword '") + arg[iarg] + "' (density RHO)";
             error->all(FLERR, msg.c_str());

@@ -35,12 +35,8 @@ FixWallEgg::FixWallEgg(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
         for (int side = 0; side < 2; side++) {
             const char *text = arg[iarg + 1 + side];
             if (std::strcmp(text, "NULL") == 0) continue;
-            char *end = nullptr;
-            const double at = std::strtod(text, &end);
-            if (end == text || *end != '\0' || !std::isfinite(at)) {
-                const std::string msg = std::string("fix wall/egg: '") + text + "' is not a wall position";
-                error->all(FLERR, msg.c_str());
-            }
+            const double at = parse_number(error, std::string("fix wall/egg: ") + arg[iarg] + (side == 0 ? " LO" : " HI"),
+                                           text, NumberRange::kFinite);
             if (nplanes_ == kMaxPlanes) error->all(FLERR, "fix wall/egg: at most four walls");
             Plane &p = planes_[nplanes_++];
             p.origin[0] = axis == 0 ? at : 0.0;

@@ -29,21 +29,21 @@ using namespace LAMMPS_NS;
 
 namespace egg_host {
 
-namespace {
-
-double positive_number(Error *error, const char *style, const char *key, const char *text, bool zero_ok)
+double parse_number(Error *error, const std::string &what, const char *text, NumberRange range)
 {
     char *end = nullptr;
     const double v = std::strtod(text, &end);
-    if (end == text || *end != '\0' || !std::isfinite(v) || v < 0.0 || (!zero_ok && v == 0.0)) {
-        const std::string msg = std::string(style) + ": " + key + " must be a " +
-                                (zero_ok ? "non-negative" : "positive") + " number, not '" + text + "'";
+    const bool number = end != text && *end == '\0' && std::isfinite(v);
+    const bool in_range = range == NumberRange::kFinite || (range == NumberRange::kNonNegative ? v >= 0.0 : v > 0.0);
+    if (!number || !in_range) {
+        const char *kind = range == NumberRange::kFinite      ? "a number"
+                         : range == NumberRange::kNonNegative ? "a non-negative number"
+                                                              : "a positive number";
+        const std::string msg = what + " must be " + kind + ", not '" + text + "'";
         error->all(FLERR, msg.c_str());
     }
     return v;
 }
-
-}  // namespace
 
 PairEgg::PairEgg(LAMMPS *lmp) : Pair(lmp)
 {
@@ -102,7 +102,8 @@ void PairEgg::settings(int narg, char **arg)
         bool known = false;
         for (int k = 0; k < 5; k++)
             if (std::strcmp(key, names[k]) == 0) {
-                *values[k] = positive_number(error, style, key, value, k != 0);
+                *values[k] = parse_number(error, std::string(style) + ": " + key, value,
+                                          k != 0 ? NumberRange::kNonNegative : NumberRange::kPositive);
                 have[k] = known = true;
             }
         if (known) continue;
@@ -115,11 +116,14 @@ void PairEgg::settings(int narg, char **arg)
             else if (std::strcmp(value, "off") == 0) law_.tangential = false;
             else error->all(FLERR, "pair_style egg: tangential must be history or off");
         } else if (std::strcmp(key, "tol") == 0) {
-            options_.tol = positive_number(error, style, key, value, false);
+            options_.tol = parse_number(error, std::string(style) + ": tol", value, NumberRange::kPositive);
         } else if (std::strcmp(key, "max_iter") == 0) {
-            const double n = positive_number(error, style, key, value, false);
-            if (n < 1 || n > 100000 || n != std::floor(n))
-                error->all(FLERR, "pair_style egg: max_iter must be a whole number from 1 to 100000");
+            const double n = parse_number(error, std::string(style) + ": max_iter", value, NumberRange::kPositive);
+            if (n < 1 || n > EGG_MAX_ITER_LIMIT || n != std::floor(n)) {
+                const std::string msg = std::string(style) + ": max_iter must be a whole number from 1 to " +
+                                        std::to_string(EGG_MAX_ITER_LIMIT);
+                error->all(FLERR, msg.c_str());
+            }
             options_.max_iter = static_cast<int>(n);
         } else {
             const std::string msg = std::string(style) + ": unknown keyword '" + key +
@@ -159,15 +163,12 @@ void PairEgg::coeff(int narg, char **arg)
     if (ilo != jlo || ihi != jhi)
         error->all(FLERR, "pair_coeff for pair_style egg: a shape belongs to atom types, "
                           "give the same types twice (pair_coeff I I a b K)");
+    // (any number here: egg_shape_init's refusal below names the bound)
     double v[3];
-    for (int k = 0; k < 3; k++) {
-        char *end = nullptr;
-        v[k] = std::strtod(arg[2 + k], &end);
-        if (end == arg[2 + k] || *end != '\0') {
-            const std::string msg = std::string("pair_coeff for pair_style egg: '") + arg[2 + k] + "' is not a number";
-            error->all(FLERR, msg.c_str());
-        }
-    }
+    const char *names[3] = {"a", "b", "K"};
+    for (int k = 0; k < 3; k++)
+        v[k] = parse_number(error, std::string("pair_coeff for pair_style egg: ") + names[k], arg[2 + k],
+                            NumberRange::kFinite);
     egg_shape s;
     const int status = egg_shape_init(&s, v[0], v[1], v[2]);
     if (status != EGG_OK) {

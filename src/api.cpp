@@ -17,7 +17,6 @@ bool finite_pose(const egg_pose *q) {
 
 bool finite2(const double *v) { return v != nullptr && std::isfinite(v[0]) && std::isfinite(v[1]); }
 
-constexpr int kMaxIterLimit = 100000;
 constexpr double kMaxTol = 0.1;  // rad
 
 // The settings of egg_options_default.
@@ -32,13 +31,13 @@ bool read_options(const egg_options *o, egg::Settings *set) {
     if (o->solver != EGG_SOLVER_NEWTON && o->solver != EGG_SOLVER_GSL && o->solver != EGG_SOLVER_CHECKED)
         return false;
     // max_iter is bounded so that no setting can make a query run away
-    if (o->max_iter < 1 || o->max_iter > kMaxIterLimit || !(o->tol > 0.0) || !std::isfinite(o->tol) ||
+    if (o->max_iter < 1 || o->max_iter > EGG_MAX_ITER_LIMIT || !(o->tol > 0.0) || !std::isfinite(o->tol) ||
         !(o->check_tol >= 0.0) || !std::isfinite(o->check_tol))
         return false;
     // A step below tol ends a search with the value extrapolated over it; a
     // tol of 1 rad or more (the trust region's step) would end every search
-    // at its start with an extrapolation over a whole radian (tol = 1e184
-    // made a false contact): tolerances above kMaxTol are taken as kMaxTol.
+    // at its start with an extrapolation over a whole radian, which can
+    // report a false contact: tolerances above kMaxTol are taken as kMaxTol.
     *set = egg::Settings{o->solver, o->max_iter, o->tol < kMaxTol ? o->tol : kMaxTol, o->check_tol};
     return true;
 }

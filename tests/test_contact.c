@@ -643,10 +643,14 @@ static void test_bad_input(void **state) {
         if (k == 4) o.tol = NAN;
         if (k == 5) o.check_tol = -1.0;
         if (k == 6) o.tol = INFINITY;
-        if (k == 7) o.max_iter = 100001;
+        if (k == 7) o.max_iter = EGG_MAX_ITER_LIMIT + 1;
         assert_int_equal(egg_contact_query(&s, &q, &s, &q2, &o, &c), EGG_EINVAL);
         assert_int_equal(egg_touching(&s, &q, &s, &q2, &o, &t), EGG_EINVAL);
     }
+    /* the limit itself is accepted */
+    egg_options_default(&o);
+    o.max_iter = EGG_MAX_ITER_LIMIT;
+    assert_int_equal(egg_contact_query(&s, &q, &s, &q2, &o, &c), EGG_OK);
     /* huge but finite coordinates: apart, not an error and not a NaN */
     {
         egg_pose h1 = {1e308, -1e308, 1e300}, h2 = {-1e308, 1e308, -1e300};

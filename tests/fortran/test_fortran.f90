@@ -147,6 +147,10 @@ contains
     call egg_options_default(o)
     st = egg_penetration_query(e, q1, e, q2, o, c_opt)
     call check(st == EGG_OK .and. abs(c_opt%overlap - 0.01d0) < 1d-12, 'penetration: opt present')
+    o%max_iter = EGG_MAX_ITER_LIMIT
+    call check(egg_contact_query(e, q1, e, q2, o, c_opt) == EGG_OK, 'max_iter = EGG_MAX_ITER_LIMIT accepted')
+    o%max_iter = EGG_MAX_ITER_LIMIT + 1
+    call check(egg_contact_query(e, q1, e, q2, o, c_opt) == EGG_EINVAL, 'max_iter above the limit refused')
     call egg_options_default(o)
     call check(o%solver == EGG_SOLVER_NEWTON .and. o%tol > 0d0 .and. o%max_iter > 0, 'default options')
     st = egg_contact_query(e, q1, e, q2, o, c_opt)  ! opt present

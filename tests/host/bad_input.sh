@@ -67,7 +67,15 @@ pair_coeff 2 2 0.001 0.0007 0.3" > shape_of_a_type_pair.in
 case_ shape_of_a_type_pair "same types twice"
 
 scene "dimension 2" "$good_pair max_iter 1e9" "$good_shapes" > max_iter_too_large.in
-case_ max_iter_too_large "max_iter must be a whole number"
+case_ max_iter_too_large "max_iter must be a whole number from 1 to 100000"
+# the styles' one number parser: a word, a negative number, a shape's number
+scene "dimension 2" "pair_style egg kn stiff kt 3e3 gamman 10 gammat 10 mu 0.5" "$good_shapes" > kn_not_a_number.in
+case_ kn_not_a_number "kn must be a positive number, not 'stiff'"
+scene "dimension 2" "pair_style egg kn 1e4 kt 3e3 gamman -1 gammat 10 mu 0.5" "$good_shapes" > gamman_negative.in
+case_ gamman_negative "gamman must be a non-negative number, not '-1'"
+scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.001 wide 0.3
+pair_coeff 2 2 0.001 0.0007 0.3" > b_not_a_number.in
+case_ b_not_a_number "b must be a number, not 'wide'"
 
 # an egg fired at a wall faster than the spring can stop it: its mass centre
 # crosses the wall, and the run stops naming it
