@@ -6,6 +6,11 @@ if(BUILD_TESTING)
   add_test(NAME bench_quick COMMAND egg_bench --quick)
 endif()
 
+# The verdict sweep (docs/validity.md): every Newton verdict against the depth.
+add_executable(egg_verdicts verdicts.c)
+target_include_directories(egg_verdicts PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(egg_verdicts PRIVATE eggcontact_static m)
+
 # Binary collisions with the host's force law (liggghts/force_law.hpp, which
 # needs no LIGGGHTS): energy after / before, GP against the depth.
 # (collide.cpp: one collision, for this tool and the energy column of egg_tradeoff)

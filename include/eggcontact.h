@@ -90,7 +90,9 @@ typedef struct egg_options {
     double tol;          /* convergence tolerance on the boundary parameter t (rad, > 0;
                             above 0.1 taken as 0.1) */
     double check_tol;    /* EGG_SOLVER_CHECKED: largest overlap difference accepted,
-                            relative to min(b1, b2) (>= 0) */
+                            relative to min(b1, b2) (>= 0); at a tie (the same
+                            minimum values at other points) any difference is
+                            accepted (README, "At ties") */
     double reserved[4];  /* room to grow; egg_options_default sets it to zero */
 } egg_options;
 

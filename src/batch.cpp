@@ -144,6 +144,10 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         egg_contact &out = ch.out[slot];
         out.touching = w.m1g < 0.0;
         out.iterations = w.evaluations;
+        if (!out.touching && confirms_miss(w.c.kind, *w.s1, *w.s2)) {
+            one_at_a_time(slot);  // a near miss the second search confirms
+            continue;
+        }
         if (out.touching && level == Level::kContact) ch.list[n2++] = slot;
     }
 

@@ -29,6 +29,14 @@ constexpr double kMostSampledAspect = 64.0;
 // uniform grid in the boundary parameter can step over the face.
 constexpr double kHighK = 0.9;
 constexpr int kHighKSamples = 32;  // the GP searches' sampled starts at high K, at least
+// The first GP search runs along egg 1's boundary.  Along a larger egg
+// elongated beyond kMissAspect (but not beyond kElongatedAspect: those are
+// sampled), a smaller egg's overlap covers a narrow range of the boundary
+// parameter, and the two cheap starts, placed from the centres' direction
+// by the ellipse's geometry, can both lie outside its basin: the search
+// ends in a positive valley.  A near miss there is confirmed by the second
+// search, along the smaller egg, which finds the overlap.
+constexpr double kMissAspect = 1.25;
 // Beyond this aspect ratio the boundary parameter cannot resolve the other
 // egg along a needle, and beyond this K the potential near the face is
 // rounding noise: the GP queries test the boxes (exact) first.
@@ -127,6 +135,13 @@ inline PairKind classify_shapes(const egg_shape &s1, const egg_shape &s2) {
     return k;
 }
 
+// A near miss of the first GP search is confirmed by the second: for hard
+// pairs, and where the first runs along a larger elongated egg
+// (kMissAspect).  (Asked only of near misses: a function, not a field.)
+inline bool confirms_miss(const PairKind &k, const egg_shape &s1, const egg_shape &s2) {
+    return k.hard() || (s1.aspect > kMissAspect && s2.rbound < s1.rbound);
+}
+
 // What the particular-point searches start from: each mass centre's
 // nearness to the other egg, and the directions between the centres.
 struct PairStarts {
@@ -164,7 +179,8 @@ struct PairClass {
 
 // The common path: Newton from the two cheap starts alone, no cross-check.
 // The batch runs these pairs' searches in lock-step (batch.cpp), the same
-// steps as the pair query takes on them.
+// steps as the pair query takes on them, and hands on a near miss that the
+// second search must confirm (confirms_miss).
 inline bool on_common_path(const PairClass &c) { return c.path == Path::kNewton && !c.kind.hard() && !c.cross_check; }
 
 // What the classification computes on the way and the Newton searches

@@ -74,15 +74,16 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 // 1's frame).
 // Touching: f2(P1) < 0, or one egg inside the other (a mass centre inside):
 // every case of docs/definitions.md, the same set included, with one search
-// on a near miss.  For `hard` pairs (PairKind::hard: several valleys) a near
-// miss is confirmed by the second search, and P1 searched again from P2 and
-// a dense sampling if that one finds an overlap (the overlap is then
-// certain, P1 hides in a narrow valley: rare, allowed to cost).  `Deep`
+// on a near miss.  Where the first search may miss (`confirm()`, asked only
+// then: classify.hpp's confirms_miss) a near miss is confirmed by the second search, and
+// P1 searched again from P2 and a dense sampling if that one finds an
+// overlap (the overlap is then certain, P1 hides in a narrow valley: rare,
+// allowed to cost).  `Deep`
 // (Path::kDeep; Newton only: GSL's grid is global): the searches can stop in
 // a local minimum, so a near miss is decided by a sampled search, and with
 // `deep_points` the particular points are checked by sampled searches.
-template <bool Deep, class Search1, class Search2>
-GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard, bool deep_points,
+template <bool Deep, class Confirm, class Search1, class Search2>
+GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, Confirm confirm, bool deep_points,
                   Search1 search1, Search2 search2) {
     const double near12 = st.near12;
     const bool centre_in = st.near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
@@ -103,7 +104,7 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool hard
     r.evaluations = m1.evaluations;
     r.converged = m1.converged;
     r.touching = m1.g < 0.0 || centre_in;
-    if (!r.touching && (hard || Deep)) {
+    if (!r.touching && (Deep || confirm())) {
         const Minimum m2 = search2(from_centre(st.u2x, st.u2y, Sampling::kPair));
         r.evaluations += m2.evaluations;
         if (m2.g < 0.0) {  // the first search missed the overlap
@@ -280,7 +281,10 @@ struct StartPool {
             // (at least 2 pi / 4000: the 4096 samples cover the whole boundary)
             const double h = speed > 0.0 ? min2(max2(spacing / speed, 1.5708e-3), 0.05) : 0.05;
             const double ch = std::cos(h), sh = std::sin(h), c0 = sc;
-            sc = c0 * ch - ss * sh;
+            // (both lanes written as additions: the same IEEE results, and
+            // GCC's vectorizer cannot fuse the pair into vfmaddsub, which
+            // -ffp-contract=off does not stop: tests/consumers/no_fma.sh)
+            sc = c0 * ch + ss * -sh;
             ss = ss * ch + c0 * sh;
             t += h;
         }
@@ -357,9 +361,11 @@ Minimum newton_from(const Obj &obj, const TwoStarts &two, Samples smp, const Set
 // The Newton GP solve, for deep pairs (Deep) or the others.
 template <bool Egg1, bool Egg2, bool Deep>
 GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
-                         const PairStarts &st, int samples, bool deep_points, Level level, const Settings &set) {
+                         const PairStarts &st, const PairKind &kind, bool deep_points, Level level,
+                         const Settings &set) {
     const AlongBoundary<Egg1, Egg2> along1{CurveMap(s1, s2, T12)};
     const AlongBoundary<Egg2, Egg1> along2{CurveMap(s2, s1, T21)};
+    const int samples = kind.samples;
     // Starts (query.hpp): with a hint point, the boundary point it projects
     // to, then the point whose (ellipse) normal is along u; without, that
     // point, then the point in direction u.
@@ -378,7 +384,8 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
     };
     auto search1 = [&](const SearchRequest &q) { return search(s1, s2, along1, q); };
     auto search2 = [&](const SearchRequest &q) { return search(s2, s1, along2, q); };
-    return gp_solve<Deep>(T12, st, level, samples != 0, deep_points, search1, search2);
+    auto confirm = [&]() { return confirms_miss(kind, s1, s2); };
+    return gp_solve<Deep>(T12, st, level, confirm, deep_points, search1, search2);
 }
 
 // Deep pairs, out of line: their sampled searches, inlined into the hot
@@ -387,17 +394,17 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
 // registers of its own and the hot path's code.
 template <bool Egg1, bool Egg2>
 EGG_SIDE_CLONES GpResult newton_gp_deep(const egg_shape &s1, const egg_shape &s2, const Frame &T12,
-                                        const Frame &T21, const PairStarts &st, int samples, bool deep_points,
-                                        Level level, const Settings &set) {
-    return newton_gp_solve<Egg1, Egg2, true>(s1, s2, T12, T21, st, samples, deep_points, level, set);
+                                        const Frame &T21, const PairStarts &st, PairKind kind,
+                                        bool deep_points, Level level, const Settings &set) {
+    return newton_gp_solve<Egg1, Egg2, true>(s1, s2, T12, T21, st, kind, deep_points, level, set);
 }
 
 template <bool Egg1, bool Egg2>
 GpResult newton_gp(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const PairClass &c,
                    const SearchSetup &u, Level level, const Settings &set) {
     if (c.path == Path::kDeep)
-        return newton_gp_deep<Egg1, Egg2>(s1, s2, T12, u.T21, u.st, c.kind.samples, c.deep_points, level, set);
-    return newton_gp_solve<Egg1, Egg2, false>(s1, s2, T12, u.T21, u.st, c.kind.samples, false, level, set);
+        return newton_gp_deep<Egg1, Egg2>(s1, s2, T12, u.T21, u.st, c.kind, c.deep_points, level, set);
+    return newton_gp_solve<Egg1, Egg2, false>(s1, s2, T12, u.T21, u.st, c.kind, false, level, set);
 }
 
 // Two circles: the particular points lie on the line of centres.
@@ -457,7 +464,7 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     const int n = gsl_samples(s1, s2);
     auto search1 = [&](const SearchRequest &) { return gsl_minimize(f1, n, gsl_tolerance(set), set.tol, set.max_iter); };
     auto search2 = [&](const SearchRequest &) { return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter); };
-    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, false, false, search1, search2);
+    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, [] { return false; }, false, search1, search2);
 }
 
 // The particular points along the pair's path (any but kApart and kSameSet).
@@ -552,6 +559,26 @@ Verdict gp_verdict(const GpResult &r) {
     return Verdict{r.touching, norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching};
 }
 
+// Newton and GSL found the same minimum values at different points: a
+// minimum that is not unique (a ghost line crossing the other boundary
+// twice, a symmetric pair), not a disagreement.
+// (The values evaluated again here, off the hot path: f2 at P1, f1 at P2,
+// both points given in egg 2's frame.)
+EGG_COLD bool gp_tie(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const GpResult &r,
+                     const GpResult &g) {
+    if (!r.touching || !g.touching) return false;
+    const Frame T21 = T12.inverse();
+    auto f1_at = [&](double x, double y) {
+        double X, Y;
+        T21.apply(x, y, &X, &Y);
+        return potential(s1, X, Y);
+    };
+    const bool same = same_value(potential(s2, r.p1x, r.p1y), potential(s2, g.p1x, g.p1y)) &&
+                      same_value(f1_at(r.p2x, r.p2y), f1_at(g.p2x, g.p2y));
+    const double apart = max2(norm2(r.p1x - g.p1x, r.p1y - g.p1y), norm2(r.p2x - g.p2x, r.p2y - g.p2y));
+    return same && apart > kTiePoints * min2(s1.b, s2.b);
+}
+
 EGG_INLINE bool frame_of_pair(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                               PairFrame *f) {
     const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
@@ -584,7 +611,8 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     if (c.cross_check) {
         const GpResult g = gsl_gp(s1, s2, T12, level, set);
         evaluations += g.evaluations;
-        status = cross_checked(status, gp_verdict(r), gp_verdict(g), min2(s1.b, s2.b), set);
+        status = cross_checked(status, gp_verdict(r), gp_verdict(g), min2(s1.b, s2.b), set,
+                               level == Level::kContact && gp_tie(s1, s2, T12, r, g));
     }
     out->touching = r.touching;
     out->status = status;

@@ -64,11 +64,23 @@ struct Verdict {
 };
 // The status after the cross-check: EGG_EMISMATCH where the Newton and GSL
 // answers differ in the verdict, or in their overlaps by more than
-// check_tol times `scale`; else the status as it was.
-inline int cross_checked(int status, const Verdict &newton, const Verdict &gsl, double scale, const Settings &set) {
-    const bool differ = newton.touching != gsl.touching || std::fabs(newton.overlap - gsl.overlap) > set.check_tol * scale;
+// check_tol times `scale` -- unless `tie`: both reached the same minimum
+// values at different points (a minimum that is not unique), which is no
+// disagreement; else the status as it was.
+inline int cross_checked(int status, const Verdict &newton, const Verdict &gsl, double scale, const Settings &set,
+                         bool tie = false) {
+    const bool differ = newton.touching != gsl.touching ||
+                        (std::fabs(newton.overlap - gsl.overlap) > set.check_tol * scale && !tie);
     return differ ? EGG_EMISMATCH : status;
 }
+
+// A tie: the same minimum values (to kTieValue relative: both solvers reach
+// a minimum's value to far better) at points farther apart than kTiePoints
+// times the scale (far beyond the rounding of either solver's points, so
+// that check_tol = 0 still tells their rounding apart).
+constexpr double kTieValue = 1e-9;
+constexpr double kTiePoints = 1e-6;
+inline bool same_value(double f, double g) { return std::fabs(f - g) <= kTieValue * (1.0 + std::fabs(f)); }
 
 // Status EGG_OK, EGG_ENOCONV or EGG_EMISMATCH; out fully written for
 // kContact, only touching, status and iterations for kTouching.

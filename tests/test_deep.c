@@ -201,6 +201,140 @@ static void test_deep_all_shapes(void **state) {
     run_suite("deep, a/b <= 10, K <= 0.999", 12345, 360, 0.999, 10.0);
 }
 
+/* Every verdict of one order of a pair, at every level: egg_touching, the
+   contact query (Newton and CHECKED), the batch at the three levels.
+   Returns how many said otherwise than `touching`. */
+static int verdicts_against(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2,
+                            int touching) {
+    egg_shape shapes[2];
+    egg_pose poses[2];
+    const int shape_of[2] = {0, 1};
+    const egg_pair pair = {0, 1};
+    egg_options checked = options_with(EGG_SOLVER_CHECKED);
+    egg_contact c;
+    int t = -1, wrong = 0, level, count = -1, st;
+    shapes[0] = *s1;
+    shapes[1] = *s2;
+    poses[0] = *q1;
+    poses[1] = *q2;
+    assert_int_equal(egg_touching(s1, q1, s2, q2, NULL, &t), EGG_OK);
+    wrong += t != touching;
+    assert_int_equal(egg_contact_query(s1, q1, s2, q2, NULL, &c), EGG_OK);
+    wrong += c.touching != touching;
+    st = egg_contact_query(s1, q1, s2, q2, &checked, &c);
+    wrong += c.touching != touching || st == EGG_EMISMATCH;
+    for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+        egg_batch_contacts(2, shapes, 2, shape_of, poses, &pair, 1, level, NULL, 1, NULL, NULL, 0, &count, NULL);
+        wrong += count != touching;
+    }
+    return wrong;
+}
+
+/* Where the first search may miss (classify.hpp, kMissAspect): along a
+   larger egg of a/b between 1.25 and 3, a smaller egg overlapping its flank
+   or its blunt end covers a narrow range of the boundary parameter, and the
+   cheap starts can both miss it.  The three pairs the issue found (their
+   overlaps 0.56, 0.58 and 0.30 of the smaller b), then pairs of their class
+   against the reference's verdict, in both orders. */
+static void test_first_search_misses(void **state) {
+    static const double known[3][12] = {
+        {251.01237332797288, 701.7845361942766, 0.88088398032351234, 442.790737166854, -164.73781400119054,
+         -1.0623203123813552, 251.4361744354166, 372.1766897748505, 0.15569098270652193, 663.06442125517071,
+         289.58061669934983, -7.9773545255976313},
+        {0.65600356776982505, 1.4634050903988145, 0.85066326278265814, 1.3907529640368208, -1.7541819070066149,
+         3.1513174044039527, 0.41150001768404815, 0.5433716250837366, 0.52628707279208875, 2.1140346729850767,
+         -0.33902730704102763, 4.9407355005030018},
+        {0.01236693146526947, 0.012707916215518813, 0.83085197685179835, 0.045227072209905864,
+         0.0089153489241731096, 9.9100158627711981, 0.035430812509602845, 0.057086023761692369,
+         0.89445979068350667, -0.0037145748311720934, -0.016498961856467546, 4.4384806760098172}};
+    test_rng r = {2026};
+    int i, wrong = 0, touching = 0, n = 0;
+    (void)state;
+    for (i = 0; i < 3; ++i) {
+        egg_shape s1, s2;
+        const egg_pose q1 = {known[i][3], known[i][4], known[i][5]}, q2 = {known[i][9], known[i][10], known[i][11]};
+        assert_int_equal(egg_shape_init(&s1, known[i][0], known[i][1], known[i][2]), EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, known[i][6], known[i][7], known[i][8]), EGG_OK);
+        assert_int_equal(verdicts_against(&s1, &q1, &s2, &q2, 1), 0);
+        assert_int_equal(verdicts_against(&s2, &q2, &s1, &q1, 1), 0);
+    }
+    for (i = 0; i < 1500; ++i) {
+        /* egg 1 of unit size, a/b 1.3 to 3 (half of them wider than long);
+           egg 2 0.15 to 0.8 of its size, its centre anywhere near egg 1 */
+        const double ab = rng_range(&r, 1.3, 3.0), f = rng_range(&r, 0.15, 0.8), ab2 = rng_range(&r, 1.0, 3.0);
+        const double K1 = rng_range(&r, 0.0, 0.9), K2 = rng_range(&r, 0.0, 0.95), wide = rng_uniform(&r) < 0.5;
+        egg_shape s1, s2;
+        egg_pose q1 = {0.0, 0.0, 0.0}, q2;
+        ref_egg e1, e2;
+        ref_contact ref;
+        double lx, ly;
+        assert_int_equal(egg_shape_init(&s1, wide ? 1.0 / sqrt(ab) : sqrt(ab), wide ? sqrt(ab) : 1.0 / sqrt(ab), K1),
+                         EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, f * sqrt(ab2), f / sqrt(ab2), K2), EGG_OK);
+        q1.theta = rng_range(&r, -3.2, 3.2);
+        lx = rng_range(&r, -1.6, 1.6) * s1.a - s1.xc;
+        ly = rng_range(&r, -1.6, 1.6) * s1.b;
+        q2.x = cos(q1.theta) * lx - sin(q1.theta) * ly;
+        q2.y = sin(q1.theta) * lx + cos(q1.theta) * ly;
+        q2.theta = rng_range(&r, -3.2, 3.2);
+        ref_make(&e1, s1.a, s1.b, s1.K, q1.x, q1.y, q1.theta);
+        ref_make(&e2, s2.a, s2.b, s2.K, q2.x, q2.y, q2.theta);
+        ref_gp(&e1, &e2, &ref);
+        ++n;
+        touching += ref.touching;
+        wrong += verdicts_against(&s1, &q1, &s2, &q2, ref.touching) + verdicts_against(&s2, &q2, &s1, &q1, ref.touching);
+    }
+    print_message("first search misses: %d pairs of the class (%d touching), %d verdicts of 14 each wrong\n", n,
+                  touching, wrong);
+    assert_int_equal(wrong, 0);
+}
+
+/* Ties (README, "EGG_SOLVER_CHECKED at ties"): a small egg of high K inside
+   a large one, where the minimum of its potential lies on its ghost line,
+   which the large boundary crosses twice, so that Newton and GSL may pick
+   different crossings with the same values.  CHECKED calls that no
+   disagreement: EGG_OK and Newton's contact, to the bit.  Where the values
+   differ, it must say EGG_EMISMATCH. */
+static void test_checked_ties(void **state) {
+    test_rng r = {99};
+    const egg_options gsl = options_with(EGG_SOLVER_GSL), checked = options_with(EGG_SOLVER_CHECKED);
+    int i, ties = 0, touching = 0;
+    (void)state;
+    for (i = 0; i < 600; ++i) {
+        deep_pair p;
+        egg_shape s1, s2;
+        egg_contact n, g, k;
+        int st;
+        random_deep(&r, 2, 0.95, 3.0, &p);
+        if (i % 2) p = swapped(&p);
+        assert_int_equal(egg_shape_init(&s1, p.a1, p.b1, p.K1), EGG_OK);
+        assert_int_equal(egg_shape_init(&s2, p.a2, p.b2, p.K2), EGG_OK);
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, NULL, &n), EGG_OK);
+        assert_int_equal(egg_contact_query(&s1, &p.q1, &s2, &p.q2, &gsl, &g), EGG_OK);
+        st = egg_contact_query(&s1, &p.q1, &s2, &p.q2, &checked, &k);
+        assert_true(n.touching && g.touching);
+        ++touching;
+        {
+            const long double nf1 = potential_at(&s2, &p.q2, n.p1), nf2 = potential_at(&s1, &p.q1, n.p2);
+            const long double gf1 = potential_at(&s2, &p.q2, g.p1), gf2 = potential_at(&s1, &p.q1, g.p2);
+            const int same_values = fabsl(nf1 - gf1) <= 1e-9L * (1 + fabsl(nf1)) && fabsl(nf2 - gf2) <= 1e-9L * (1 + fabsl(nf2));
+            const int overlaps_differ = fabs(n.overlap - g.overlap) > checked.check_tol * fmin(p.b1, p.b2);
+            if (overlaps_differ && same_values) {
+                ++ties;
+                assert_int_equal(st, EGG_OK);
+            }
+            if (overlaps_differ && !same_values) assert_int_equal(st, EGG_EMISMATCH);
+            if (st == EGG_OK) {
+                k.iterations = n.iterations;  /* (CHECKED counts both solvers' evaluations) */
+                assert_memory_equal(&k, &n, sizeof k);
+            }
+        }
+    }
+    print_message("checked ties: %d small eggs inside large ones, %d ties (equal minima, other points)\n", touching,
+                  ties);
+    assert_true(ties > 0);
+}
+
 /* The batch gives every deep pair the pair query's bits. */
 static void test_deep_batch(void **state) {
     enum { N = 240 };
@@ -242,6 +376,8 @@ int main(void) {
         cmocka_unit_test(test_deep_common_shapes),
         cmocka_unit_test(test_deep_all_shapes),
         cmocka_unit_test(test_deep_batch),
+        cmocka_unit_test(test_first_search_misses),
+        cmocka_unit_test(test_checked_ties),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
