@@ -30,6 +30,8 @@ module eggcontact
   integer(c_int), parameter, public :: EGG_KIND_CIRCLE = 1, EGG_KIND_ELLIPSE = 2, EGG_KIND_EGG = 3
   ! the largest max_iter accepted
   integer(c_int), parameter, public :: EGG_MAX_ITER_LIMIT = 100000
+  ! the range of shapes egg_shape_init accepts: max(a/b, b/a) and K at most these
+  real(c_double), parameter, public :: EGG_MAX_ASPECT = 1d4, EGG_MAX_K = 1d0 - 1d-9
 
   type, bind(C), public :: egg_shape
     real(c_double) :: a, b, K

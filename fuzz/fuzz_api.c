@@ -1,6 +1,10 @@
 /* libFuzzer harness: arbitrary bytes as the doubles and ints of every public
- * call (NaN, Inf, denormals, huge values, K = 1 - eps, NULL options all
- * reachable).  It aborts on a result that breaks the contract: a NaN or Inf
+ * call (poses, walls and options as given: NaN, Inf, denormals, huge values,
+ * NULL options all reachable).  The shapes are mapped into the range (README,
+ * "The range": sizes 1e-50 to 1e50, a/b to EGG_MAX_ASPECT, K to EGG_MAX_K),
+ * so that the search is spent on inputs a scene can have; with flag bit 4
+ * they are taken as given instead, and must be refused exactly when outside
+ * the range.  It aborts on a result that breaks the contract: a NaN or Inf
  * with EGG_OK, a touching flag other than 0/1, a non-unit normal, a negative
  * overlap, or a pre-check that says "apart" for a pair the query finds
  * touching.  Crashes, sanitizer reports and hangs are libFuzzer's to catch.
@@ -20,8 +24,35 @@ typedef struct input {
     double tol, check_tol;
     int32_t solver, max_iter;
     uint8_t flags;        /* bit 0: pass options; 1: the batch at EGG_LEVEL_TOUCHING, 3: at EGG_LEVEL_DEPTH;
-                             2: K = 1 - tiny; all bits: metrics (slow) */
+                             2: K near EGG_MAX_K; 4: shapes as given (refused outside the range);
+                             all bits: metrics (slow) */
 } input;
+
+/* x folded into [lo, hi] (any double, NaN and Inf included, lands somewhere). */
+static double fold(double x, double lo, double hi) {
+    double u;
+    if (!isfinite(x)) x = 0.0;
+    u = fmod(fabs(x), 1.0);
+    return lo + (hi - lo) * u;
+}
+
+/* A shape in the range from three doubles: size 10^[-47, 47] (from a), aspect
+   10^[0, 4] either way (from b), K in [0, EGG_MAX_K] (from K). */
+static void shape_in_range(const double v[3], double out[3]) {
+    const double size = pow(10.0, fold(v[0] * 1e3, -47.0, 47.0));
+    const double aspect = pow(10.0, fold(v[1] * 1e3, 0.0, 4.0) * (1.0 - 1e-12));
+    const double K = fold(v[2], 0.0, 1.0);
+    out[0] = v[1] < 0.0 ? size / sqrt(aspect) : size * sqrt(aspect);
+    out[1] = v[1] < 0.0 ? size * sqrt(aspect) : size / sqrt(aspect);
+    out[2] = K < EGG_MAX_K ? K : EGG_MAX_K;
+}
+
+/* The range, as the contract states it. */
+static int in_range(const double v[3]) {
+    const double a = v[0], b = v[1], K = v[2];
+    if (!(a >= 1e-50 && a <= 1e50 && b >= 1e-50 && b <= 1e50 && K >= 0.0 && K <= EGG_MAX_K)) return 0;
+    return (a > b ? a / b : b / a) <= EGG_MAX_ASPECT;
+}
 
 static int finite_contact(const egg_contact *c) {
     const double *v = &c->overlap;
@@ -51,9 +82,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
     const egg_options *o;
     memset(&in, 0, sizeof in);
     memcpy(&in, data, size < sizeof in ? size : sizeof in);
-    if (in.flags & 4) in.shape[2] = 1.0 - ldexp(1.0, -52 + (in.max_iter & 7));
+    if (!(in.flags & 16)) {
+        double v[3];
+        shape_in_range(in.shape, v);
+        memcpy(in.shape, v, sizeof v);
+        shape_in_range(in.shape + 3, v);
+        memcpy(in.shape + 3, v, sizeof v);
+        if (in.flags & 4) in.shape[2] = 1.0 - ldexp(1.0, -29 + (in.max_iter & 7));
+    }
     st1 = egg_shape_init(&s1, in.shape[0], in.shape[1], in.shape[2]);
     st2 = egg_shape_init(&s2, in.shape[3], in.shape[4], in.shape[5]);
+    if ((st1 == EGG_OK) != in_range(in.shape) || (st2 == EGG_OK) != in_range(in.shape + 3)) abort();
     if (st1 != EGG_OK) memset(&s1, 0, sizeof s1); /* a shape never made: must be refused */
     if (st2 != EGG_OK) memset(&s2, 0, sizeof s2);
     q1.x = in.pose[0]; q1.y = in.pose[1]; q1.theta = in.pose[2];

@@ -123,9 +123,16 @@ typedef struct egg_contact {
     double reserved[4];  /* room to grow; zero */
 } egg_contact;
 
+/* The shapes a scene can need (README, "The range"): an aspect ratio
+   max(a/b, b/a) up to EGG_MAX_ASPECT and K up to EGG_MAX_K; egg_shape_init
+   refuses the rest. */
+#define EGG_MAX_ASPECT 1e4
+#define EGG_MAX_K (1.0 - 1e-9)
+
 /* Validate a, b, K and fill the derived fields.  EGG_EINVAL for a <= 0,
-   b <= 0, K < 0, K >= 1, NaN/Inf, or a, b outside [1e-50, 1e50] (the
-   range in which no square of a length can overflow). */
+   b <= 0, K < 0, NaN/Inf, a, b outside [1e-50, 1e50] (the range in which
+   no square of a length can overflow), max(a/b, b/a) > EGG_MAX_ASPECT or
+   K > EGG_MAX_K. */
 EGG_API int egg_shape_init(egg_shape *s, double a, double b, double K);
 
 /* Area, mass centre, polar moment, perimeter, sphericity, roundness, widest

@@ -172,9 +172,12 @@ void PairEgg::coeff(int narg, char **arg)
     egg_shape s;
     const int status = egg_shape_init(&s, v[0], v[1], v[2]);
     if (status != EGG_OK) {
+        const double aspect = v[0] > v[1] ? v[0] / v[1] : v[1] / v[0];
         const char *why = !(v[0] > 0.0) ? "a must be positive"
                         : !(v[1] > 0.0) ? "b must be positive"
                         : !(v[2] >= 0.0 && v[2] < 1.0) ? "K must be in [0, 1)"
+                        : !(v[2] <= EGG_MAX_K) ? "K must be at most 1 - 1e-9 (EGG_MAX_K)"
+                        : !(aspect <= EGG_MAX_ASPECT) ? "a/b and b/a must be at most 1e4 (EGG_MAX_ASPECT)"
                                                         : egg_strerror(status);
         const std::string msg = std::string("pair_coeff for pair_style egg: a = ") + arg[2] + ", b = " + arg[3] +
                                 ", K = " + arg[4] + ": " + why;

@@ -174,8 +174,8 @@ const char *egg_strerror(int status) {
     switch (status) {
     case EGG_OK: return "success";
     case EGG_EINVAL:
-        return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], K not in [0, 1), "
-               "a shape not made by egg_shape_init, or bad options (solver unknown, max_iter not in "
+        return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], a/b or b/a above "
+               "1e4 (EGG_MAX_ASPECT), K not in [0, 1 - 1e-9] (EGG_MAX_K), a shape not made by egg_shape_init, or bad options (solver unknown, max_iter not in "
                "[1, 100000], tol not > 0, check_tol < 0), or a bad scene (index out of range, a pair i == j, "
                "negative count or capacity, unknown level), or a wall so far from the egg that their "
                "coordinates' differences (or the contact's points) overflow";

@@ -37,11 +37,6 @@ constexpr int kHighKSamples = 32;  // the GP searches' sampled starts at high K,
 // ends in a positive valley.  A near miss there is confirmed by the second
 // search, along the smaller egg, which finds the overlap.
 constexpr double kMissAspect = 1.25;
-// Beyond this aspect ratio the boundary parameter cannot resolve the other
-// egg along a needle, and beyond this K the potential near the face is
-// rounding noise: the GP queries test the boxes (exact) first.
-constexpr double kNeedleAspect = 1e6;
-constexpr double kFlatFaceK = 1.0 - 1e-9;
 // A pair is deep when a mass centre lies inside the other egg or near it:
 // its nearness (below) under kDeepNearness, within about 1.2 of the egg's
 // radii.  Only there can the potential along a boundary hold several valleys
@@ -96,12 +91,10 @@ inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
 // (each egg lies in its own): separated along one of their four axes, the
 // eggs are apart.  Exact, and cheap next to a search: the batch and the
 // depth query run it on every pair that passes the bounding circles; the GP
-// pair queries, mostly asked about touching pairs, only where it guards a
-// search (PairKind::boxes_first).  Two circles skip it: their circles are
-// exact.  bmax comes from its closed form (recovering it from rmax, the box
-// corner's distance, cancels when b is below the rounding of a); the margin,
-// far above the rounding of T12, keeps every pair that touches to within
-// 1e-12 of the sizes.
+// pair queries, mostly asked about touching pairs, do without.  Two circles
+// skip it: their circles are exact.  bmax comes from its closed form; the
+// margin, far above the rounding of T12, keeps every pair that touches to
+// within 1e-12 of the sizes.
 inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
     if (both_circles(s1, s2)) return false;
     const double h1 = widest_halfwidth(s1.b, s1.K), h2 = widest_halfwidth(s2.b, s2.K);
@@ -121,7 +114,6 @@ struct PairKind {
     bool circles;      // both circles: closed forms
     bool high_k;       // either egg's K above kHighK
     int samples;       // sampled starts of each GP search (elongated or high K), else 0
-    bool boxes_first;  // a needle or a flat face: the GP queries test the boxes first
     bool hard() const { return samples != 0; }
 };
 
@@ -131,7 +123,6 @@ inline PairKind classify_shapes(const egg_shape &s1, const egg_shape &s2) {
     if (k.circles) return k;  // (K = 0, a = b: nothing more to decide)
     k.high_k = max2(s1.K, s2.K) > kHighK;
     k.samples = start_samples(s1, s2);
-    k.boxes_first = k.samples != 0 && (max2(s1.aspect, s2.aspect) > kNeedleAspect || max2(s1.K, s2.K) > kFlatFaceK);
     return k;
 }
 
@@ -162,7 +153,6 @@ inline bool has_deep_points(const PairStarts &st) { return min2(st.near21, st.ne
 
 // The way a GP pair query (kTouching or kContact) goes.
 enum class Path {
-    kApart,    // the boxes settled it (boxes_first pairs)
     kSameSet,  // kContact on the same set: no search (the tip, by convention)
     kGsl,      // GSL's global grid
     kCircles,  // two circles, closed form
@@ -198,9 +188,7 @@ inline PairClass classify(const egg_shape &s1, const egg_shape &s2, const Frame 
     c.kind = classify_shapes(s1, s2);
     c.cross_check = solver == EGG_SOLVER_CHECKED;
     c.deep_points = false;
-    if (c.kind.boxes_first && boxes_apart(s1, s2, T12)) {
-        c.path = Path::kApart;
-    } else if (level == Level::kContact && same_set(s1, s2, T12)) {
+    if (level == Level::kContact && same_set(s1, s2, T12)) {
         c.path = Path::kSameSet;
     } else if (solver == EGG_SOLVER_GSL) {
         c.path = Path::kGsl;

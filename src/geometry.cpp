@@ -5,9 +5,11 @@
 namespace egg {
 
 int fill_shape(egg_shape *sh, double a, double b, double K) {
-    // !(x >= lo) also catches NaN.
-    if (!(a >= 1e-50 && a <= 1e50) || !(b >= 1e-50 && b <= 1e50) || !(K >= 0.0 && K < 1.0))
+    // !(x >= lo) also catches NaN.  The range (README, "The range"): what a
+    // scene can need; no query carries a special case for shapes beyond it.
+    if (!(a >= 1e-50 && a <= 1e50) || !(b >= 1e-50 && b <= 1e50) || !(K >= 0.0 && K <= EGG_MAX_K))
         return EGG_EINVAL;
+    if (!((a > b ? a / b : b / a) <= EGG_MAX_ASPECT)) return EGG_EINVAL;
     egg_shape s{};
     s.a = a;
     s.b = b;

@@ -91,7 +91,9 @@ struct BluntMap {
 };
 
 BluntMap blunt_map(double K) {
-    const double sigma = std::sqrt((1.0 - K) / (2.0 * K));
+    // (two roots, not the root of the quotient: q / 2K overflows for a
+    // subnormal K, where sigma itself is only ~1e160)
+    const double sigma = std::sqrt(1.0 - K) / std::sqrt(2.0 * K);
     return BluntMap{sigma, std::asinh(std::sqrt(0.5) / sigma)};
 }
 

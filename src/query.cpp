@@ -6,8 +6,8 @@
 // The hot path, top to bottom:
 //   egg_contact_query (api.cpp: validation)
 //   -> pair_query_impl    bounding circles, frame (frame_of_pair)
-//   -> classify           the pair's class and path (classify.hpp): boxes
-//                         first?, same set, GSL, circles, Newton or deep
+//   -> classify           the pair's class and path (classify.hpp): same
+//                         set, GSL, circles, Newton or deep
 //   -> solve              by path: gsl_gp, circles_gp, or newton_gp<> by the
 //                         shape kinds
 //   -> newton_gp          deep pairs on to newton_gp_deep (out of line), the
@@ -467,7 +467,7 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, [] { return false; }, false, search1, search2);
 }
 
-// The particular points along the pair's path (any but kApart and kSameSet).
+// The particular points along the pair's path (any but kSameSet).
 GpResult solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const PairClass &c, const SearchSetup &u,
                Level level, const Settings &set) {
     if (c.path == Path::kGsl) return gsl_gp(s1, s2, T12, level, set);
@@ -502,16 +502,13 @@ EGG_COLD void small_overlap_normal(const egg_shape &s1, const egg_shape &s2, con
     const int solver = set.solver == EGG_SOLVER_GSL ? EGG_SOLVER_GSL : EGG_SOLVER_NEWTON;
     SearchSetup u;
     const PairClass c = classify(s1, s2, deeper, Level::kContact, solver, &u);
-    const bool searched = c.path != Path::kApart && c.path != Path::kSameSet;  // (both impossible, overlapping)
+    const bool searched = c.path != Path::kSameSet;  // (impossible, overlapping)
     const GpResult d = searched ? solve(s1, s2, deeper, c, u, Level::kContact, set) : GpResult{};
     *evaluations += d.evaluations;
     *nx = cx;
     *ny = cy;
-    if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) {
-        // (scaled first: the difference of two points very close beside a
-        // long needle can square to a subnormal, which unit() would lose)
-        unit_scaled(d.p1x - d.p2x, d.p1y - d.p2y, nx, ny);
-    }
+    // (P1 - P2 is about h_small >= 1e-57 long in the range: its square is normal)
+    if (d.touching && (d.p1x != d.p2x || d.p1y != d.p2y)) unit(d.p1x - d.p2x, d.p1y - d.p2y, nx, ny);
 }
 
 // The contact of a touching pair (kContact) from its particular points.
@@ -603,7 +600,6 @@ EGG_HOT_CLONES int pair_query_impl(const egg_shape &s1, const egg_pose &q1, cons
     const Frame &T12 = f.T12;
     SearchSetup u;
     const PairClass c = classify(s1, s2, T12, level, set.solver, &u);
-    if (c.path == Path::kApart) return EGG_OK;
     if (c.path == Path::kSameSet) return same_set_contact(s1, s2, q2, f, out);
     const GpResult r = solve(s1, s2, T12, c, u, level, set);
     int status = r.converged ? EGG_OK : EGG_ENOCONV;

@@ -359,16 +359,13 @@ static void test_circle_normals(void **state) {
     assert_true(worst_wall <= 1e-15);
 }
 
-/* A needle far thinner than the rounding of the pair's coordinates (b from
-   1e-44 to 1e-20 at distance 1; the fuzzer's case, a/b = 5.6e43): the
-   derivatives of its potential are rounding noise there, so the last Newton
-   step's Taylor value could be anything.  The verdict must still be the
-   geometric one: the needle lies on egg 1's axis line with its blunt tip
-   0.05 past egg 1's extent along that line (apart), or 0.01 inside it
-   (touching); every solver (apart) or Newton (inside), both orders, and the
-   batch. */
-static void test_needle_thinner_than_rounding(void **state) {
-    const double bs[] = {3.5871123857064926e-44, 1e-30, 1e-20};
+/* Needles at the range's limit (a/b = 1e4 and 1e3, README "The range")
+   against a thin ellipse: the needle lies on egg 1's axis line with its
+   blunt tip 0.05 past egg 1's extent along that line (apart), or 0.01
+   inside it (touching); every solver (apart) or Newton (inside), both
+   orders, and the batch give the geometric verdict. */
+static void test_needle_at_the_limit(void **state) {
+    const double bs[] = {2.0 / EGG_MAX_ASPECT, 2e-3, 2e-2};
     const double Ks[] = {0.0, 0.3};
     const double thetas[] = {-3.1050362077357402e+231, 0.98, 2.5, -0.3};
     size_t i, j, k;
@@ -386,13 +383,11 @@ static void test_needle_thinner_than_rounding(void **state) {
                 q1.theta = thetas[k];
                 assert_int_equal(egg_shape_init(&s1, a1, b1, 9.3369923875690862e-237), EGG_OK);
                 assert_int_equal(egg_shape_init(&s2, 2.0, bs[i], Ks[j]), EGG_OK);
-                for (place = 0; place < 3; ++place) {
-                    /* the needle's blunt tip 0.05 outside or 0.01 inside; or the
-                       fuzzer's mass centre at x = 2.000000000000028 (apart) */
+                for (place = 0; place < 2; ++place) {
+                    /* the needle's blunt tip 0.05 outside or 0.01 inside */
                     const int inside = place == 1;
                     int o;
-                    q2.x = place == 2 ? 2.000000000000028 : reach + (inside ? -0.01 : 0.05) + 2.0 + s2.xc;
-                    if (place == 2 && q2.x - 2.0 - s2.xc <= reach) continue; /* (touching there: not the case) */
+                    q2.x = reach + (inside ? -0.01 : 0.05) + 2.0 + s2.xc;
                     q2.y = 2.2250738585072325e-308;
                     q2.theta = 1.0423456020200532e-309;
                     for (solver = 0; solver < 3; ++solver)
@@ -458,39 +453,71 @@ static void assert_apart_everywhere(const egg_shape s[2], const egg_pose q[2], c
     }
 }
 
-/* Two needles of a/b = 1e34, one across the other's axis but 1.3e33 short of
-   it (the fuzzer's pair): apart, in the pair queries and in the batch (the
-   boxes settle needles, src/query.hpp). */
-static void test_crossed_needles(void **state) {
-    egg_shape s[2];
-    const egg_pose q[2] = {{5.5640403364587217e-309, 3.4118962160792753e-288, 1.5019248545182769e-307},
-                           {1.5183976318033763e-47, -7.5288929608489629e+33, 1.1125369292826755e-307}};
+/* Shapes beyond the range (README, "The range") are refused, with the
+   limits in the text: the fuzzer's needles of a/b = 1e34 and 1.9e30 and
+   its sliver b = 1e-44 (false contacts and a non-unit normal before
+   1.0.0), the face flat to 1 - K = 4e-15 (a false contact), a/b = 1.2e5
+   and 6.5e4; the limits themselves are accepted, the next doubles beyond
+   them refused, in both axes. */
+static void test_range_refused(void **state) {
+    const double refused[][3] = {{6.2307562302417929e+33, 0.6, 9.1549009135328562e-06},
+                                 {0.59999999999857245, 6.2307562298187272e+33, 0.6},
+                                 {1.9017084674468638e+30, 1.0001220703125213, 0.0},
+                                 {2.0, 3.5871123857064926e-44, 0.3},
+                                 {2.0, 0.5, 0.99999999999999645},
+                                 {33177.599999999999, 0.27629878025428356, 0.005},
+                                 {9.5367431640625e-07, 0.062506103515976713, 0.7},
+                                 {1e-50, 1e50, 0.5},
+                                 {1.0, 1.0, 0.9999999991}};
+    egg_shape s;
+    size_t i;
     (void)state;
-    assert_int_equal(egg_shape_init(&s[0], 6.2307562302417929e+33, 0.6, 9.1549009135328562e-06), EGG_OK);
-    assert_int_equal(egg_shape_init(&s[1], 0.59999999999857245, 6.2307562298187272e+33, 0.6), EGG_OK);
-    assert_apart_everywhere(s, q, NULL, 1);
+    for (i = 0; i < sizeof refused / sizeof refused[0]; ++i)
+        assert_int_equal(egg_shape_init(&s, refused[i][0], refused[i][1], refused[i][2]), EGG_EINVAL);
+    assert_int_equal(egg_shape_init(&s, EGG_MAX_ASPECT, 1.0, EGG_MAX_K), EGG_OK);
+    assert_int_equal(egg_shape_init(&s, 1.0, EGG_MAX_ASPECT, 0.5), EGG_OK);
+    assert_int_equal(egg_shape_init(&s, nextafter(EGG_MAX_ASPECT, 1e300), 1.0, 0.5), EGG_EINVAL);
+    assert_int_equal(egg_shape_init(&s, 1.0, nextafter(EGG_MAX_ASPECT, 1e300), 0.5), EGG_EINVAL);
+    assert_int_equal(egg_shape_init(&s, 1.0, 0.5, nextafter(EGG_MAX_K, 1.0)), EGG_EINVAL);
+    assert_non_null(strstr(egg_strerror(EGG_EINVAL), "1e4"));
+    assert_non_null(strstr(egg_strerror(EGG_EINVAL), "1 - 1e-9"));
 }
 
-/* A blunt face flat to 1 - K = 4e-15 leaves the potential near it rounding
-   noise: the fuzzer's pair, which the boxes prove apart, was a GP contact
-   (overlap 0.57) while GSL, the depth and the batch said apart.  The GP
-   queries now test the boxes for such shapes too. */
-static void test_flat_face_thinner_than_rounding(void **state) {
+/* A face flat to the range's limit, K = EGG_MAX_K, in the fuzzer's pair of
+   a face flat to 4e-15 (beyond the range now; a false contact then): apart
+   in every query and the batch, with no guard of its own.  And the same
+   egg pushed 0.01 into a small one across its face: touching everywhere. */
+static void test_flat_face_at_the_limit(void **state) {
     egg_shape s[2];
-    const egg_pose q[2] = {{2.0, 6.0957819383892999e-320, 0.5625},
-                           {0.29999999999999999, 5.5626846462680035e-309, 1.6996415770136562e+184}};
+    egg_pose q[2] = {{2.0, 6.0957819383892999e-320, 0.5625},
+                     {0.29999999999999999, 5.5626846462680035e-309, 1.6996415770136562e+184}};
+    egg_contact c, d;
+    int t = -1;
     (void)state;
-    assert_int_equal(egg_shape_init(&s[0], 2.0, 0.5, 1.0 - ldexp(1.0, -48)), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[0], 2.0, 0.5, EGG_MAX_K), EGG_OK);
     assert_int_equal(egg_shape_init(&s[1], 0.0625, 0.062506103515624994, 0.69999999999999996), EGG_OK);
     assert_apart_everywhere(s, q, NULL, 0);
+    assert_apart_everywhere(s, q, NULL, 1);
+    /* the small egg's centre 0.01 inside the face's middle (x = -a in egg 0's frame) */
+    q[0].x = 0.0;
+    q[0].y = 0.0;
+    q[0].theta = 0.0;
+    q[1].x = -2.0 - s[0].xc - s[1].rbound + 0.01;
+    q[1].y = 0.0;
+    q[1].theta = 0.3;
+    assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
+    assert_int_equal(egg_touching(&s[1], &q[1], &s[0], &q[0], NULL, &t), EGG_OK);
+    assert_int_equal(egg_penetration_query(&s[0], &q[0], &s[1], &q[1], NULL, &d), EGG_OK);
+    assert_true(c.touching && t && d.touching);
+    assert_true(all_finite(&c) && all_finite(&d));
 }
 
-/* The fuzzer's pair: an egg of a/b = 1.2e5 by a small one that the boxes
-   prove apart, at tol 1.6 (taken as 0.1).  The last Newton step, 0.1 rad
-   along the needle, was taken with the Taylor value, which predicted an
-   overlap (a false contact of overlap 6.6); a last step beyond the
-   quadratic model's range now gets its value evaluated, and the batch's
-   lanes repeat such a search one at a time. */
+/* After the fuzzer's pair (an egg of a/b = 1.2e5, now beyond the range;
+   here 9.8e3) by a small one, apart, at tol 1.6 (taken as 0.1).  The last
+   Newton step, 0.1 rad along the needle, was taken with the Taylor value,
+   which predicted an overlap (a false contact); a last step beyond the
+   quadratic model's range gets its value evaluated, and the batch's lanes
+   repeat such a search one at a time. */
 static void test_loose_tolerance(void **state) {
     egg_shape s[2];
     const egg_pose q[2] = {{0.0, 0.0, 37355.519999999997}, {2.79, 4.6672644257041788e-62, 4.6672616431319304e-62}};
@@ -499,18 +526,19 @@ static void test_loose_tolerance(void **state) {
     egg_options_default(&o);
     o.tol = 1.6;
     o.max_iter = 128;
-    assert_int_equal(egg_shape_init(&s[0], 33177.599999999999, 0.27629878025428356, 0.005), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[0], 2700.0, 0.27629878025428356, 0.005), EGG_OK);
     assert_int_equal(egg_shape_init(&s[1], 2.5, 0.18, 0.54), EGG_OK);
     assert_apart_everywhere(s, q, &o, 0);
 }
 
-/* The fuzzer's pair: an egg of a/b = 825 whose flank passes 0.036 from a
-   sliver 65 000 times taller than wide.  Along the egg, the sliver's scaled
-   frame moves 4e8 of its radii per radian: a sampled search's last Newton
-   step, 6e-9 rad from beyond the sliver's ghost line, had a Taylor value of
-   -1 where the potential was 3.3 (a false contact; GSL, the depth and the
-   batch said apart).  A last step over which the model changes the value by
-   1e-9 or more now gets its value evaluated. */
+/* After the fuzzer's pair: an egg of a/b = 825 whose flank passes 0.036
+   from a sliver (65 000 times taller than wide there, beyond the range;
+   here 8 900).  Along the egg, the sliver's scaled frame moves by many of
+   its radii per radian: a sampled search's last Newton step, from beyond the
+   sliver's ghost line, had a Taylor value of -1 where the potential was 3.3
+   (a false contact; GSL, the depth and the batch said apart).  A last step
+   over which the model changes the value by 1e-9 or more gets its value
+   evaluated. */
 static void test_model_change(void **state) {
     egg_shape s[2];
     const egg_pose q[2] = {{8.5377174402118378e-315, 1.0625003842706064, -1.0},
@@ -519,31 +547,13 @@ static void test_model_change(void **state) {
     egg_contact c;
     (void)state;
     assert_int_equal(egg_shape_init(&s[0], 416.000244140625, 0.5042724609375, 5.4323092248710971e-311), EGG_OK);
-    assert_int_equal(egg_shape_init(&s[1], 9.5367431640625e-07, 0.062506103515976713, 0.69999999999999996), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 7e-06, 0.062506103515976713, 0.69999999999999996), EGG_OK);
     assert_apart_everywhere(s, q, NULL, 0);
     assert_apart_everywhere(s, q, NULL, 1);
     egg_options_default(&chk);
     chk.solver = EGG_SOLVER_CHECKED;
     assert_int_equal(egg_contact_query(&s[0], &q[0], &s[1], &q[1], &chk, &c), EGG_OK);
     assert_int_equal(c.touching, 0);
-}
-
-/* The fuzzer's pair: a unit circle at the tip of an ellipse 1.9e30 long,
-   touching to rounding.  The normal comes from the pair pushed to a
-   measurable overlap, whose points were 2e-185 apart: their difference
-   squared to a subnormal, and the normal had length 1.03.  It is scaled
-   first now. */
-static void test_needle_tip_normal(void **state) {
-    egg_shape s1, s2;
-    const egg_pose q1 = {1.9017084674468638e+30, 7.2911220195563975e-304, 1.462409966625743e-306},
-                   q2 = {0.0, -2.353436529520742e-185, 1.8771772240258783e-317};
-    egg_contact c;
-    (void)state;
-    assert_int_equal(egg_shape_init(&s1, 1.0, 1.0, 0.0), EGG_OK);
-    assert_int_equal(egg_shape_init(&s2, 1.9017084674468638e+30, 1.0001220703125213, 0.0), EGG_OK);
-    assert_int_equal(egg_contact_query(&s1, &q1, &s2, &q2, NULL, &c), EGG_OK);
-    assert_true(all_finite(&c));
-    if (c.touching) assert_true(fabs(hypot(c.normal[0], c.normal[1]) - 1.0) < 1e-12);
 }
 
 /* A tolerance of 1 rad or more would end every search at its start, with
@@ -557,7 +567,7 @@ static void test_huge_tolerance(void **state) {
     egg_contact c, ref;
     size_t i;
     (void)state;
-    assert_int_equal(egg_shape_init(&s1, 2.0000000000000071, 0.046697998046875001, 0.99999999999997158), EGG_OK);
+    assert_int_equal(egg_shape_init(&s1, 2.0000000000000071, 0.046697998046875001, EGG_MAX_K), EGG_OK);
     assert_int_equal(egg_shape_init(&s2, 1.3999999999999999, 1.1995155558282826, 0.83374999999999999), EGG_OK);
     egg_options_default(&o);
     o.max_iter = 7;
@@ -680,11 +690,10 @@ int main(void) {
         cmocka_unit_test(test_touching_and_precheck),
         cmocka_unit_test(test_normal_as_overlap_vanishes),
         cmocka_unit_test(test_circle_normals),
-        cmocka_unit_test(test_needle_thinner_than_rounding),
-        cmocka_unit_test(test_crossed_needles),
-        cmocka_unit_test(test_flat_face_thinner_than_rounding),
+        cmocka_unit_test(test_needle_at_the_limit),
+        cmocka_unit_test(test_range_refused),
+        cmocka_unit_test(test_flat_face_at_the_limit),
         cmocka_unit_test(test_loose_tolerance),
-        cmocka_unit_test(test_needle_tip_normal),
         cmocka_unit_test(test_model_change),
         cmocka_unit_test(test_huge_tolerance),
         cmocka_unit_test(test_coincident_circles),

@@ -337,20 +337,20 @@ static void test_solvers_agree(void **state) {
     }
 }
 
-/* The fuzzer's pair: an ellipse with a/b = 1.5e48 and a unit egg 4.5e43
-   above it, with a tolerance (2e-317) no search can meet.  The search ends
-   unconverged in a wrong valley; the verdict must still be "apart" (the
-   boxes prove it), as the batch's, for every max_iter. */
+/* After the fuzzer's pair (an ellipse of a/b = 1.5e48, beyond the range
+   now; here the range's 1e4) and a unit egg above it, 0.5 clear, with a
+   tolerance (2e-317) no search can meet.  The search ends unconverged; the
+   verdict must still be "apart", as the batch's, for every max_iter. */
 static void test_unconverged_but_apart(void **state) {
     egg_shape s[2];
-    const egg_pose q[2] = {{1.0000000000000036, 4.4601490397061246e+43, 4.764496072112437e-62},
+    const egg_pose q[2] = {{1.0000000000000036, 3.1, 4.764496072112437e-62},
                            {0.29957275390625071, 3.1126135687998532e-322, 5.2648900028896585e-317}};
     const int shape_of[2] = {0, 1};
     const egg_pair pr = {0, 1};
     int max_iter;
     (void)state;
     assert_int_equal(egg_shape_init(&s[0], 1.0000000000069349, 1.0, 9.8813129168249309e-324), EGG_OK);
-    assert_int_equal(egg_shape_init(&s[1], 2.3384026197294448e+48, 1.6000000000000001, 0.0), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 1.6e4 * (1 - 1e-15), 1.6000000000000001, 0.0), EGG_OK);
     for (max_iter = 5; max_iter <= 200; max_iter += 45) {
         egg_options o;
         egg_contact d, bc[1];

@@ -52,12 +52,13 @@ static void test_extreme_grid(void **state) {
     assert_int_equal(mismatches, 0);
 }
 
-/* The batch's boxes for an egg far longer than wide (a/b = 4e9 to 1e12,
-   the fuzzer's case first): a unit egg lying 0.6 deep across its flank is
-   touching in the pair query and in the batch, at both levels.  (Box
-   heights recovered from the box corner's distance cancelled to 0 there.) */
+/* The batch's boxes for an egg far longer than wide (a/b = 1e3 to the
+   range's limit, 1e4): a unit egg lying 0.6 deep across its flank is
+   touching in the pair query and in the batch, at every level.  (The
+   fuzzer's a/b = 4.3e9, where box heights recovered from the box corner's
+   distance cancelled to 0, is beyond the range now.) */
 static void test_box_of_needle(void **state) {
-    const double as[] = {6871947673.6000004, 1e9, 1e12};
+    const double as[] = {1.6e3, 8e3, 1.6e4 * (1 - 1e-15)};
     const double Ks[] = {0.0, 0.5};
     size_t i, j;
     (void)state;

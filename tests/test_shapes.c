@@ -46,7 +46,18 @@ static void test_bad_input(void **state) {
         assert_int_equal(egg_shape_init(&s, bad[i][0], bad[i][1], bad[i][2]), EGG_EINVAL);
     assert_int_equal(egg_shape_init(NULL, 1, 1, 0.5), EGG_EINVAL);
     assert_int_equal(egg_shape_init(&s, 1, 1, 0.99999999), EGG_OK);
-    assert_int_equal(egg_shape_init(&s, 1e-50, 1e50, 0.5), EGG_OK);
+    assert_int_equal(egg_shape_init(&s, 1e-50, 1e-50, 0.5), EGG_OK);
+    assert_int_equal(egg_shape_init(&s, 1e50, 1e50, EGG_MAX_K), EGG_OK);
+    assert_int_equal(egg_shape_init(&s, 1e-50, 1e50, 0.5), EGG_EINVAL); /* (a/b beyond EGG_MAX_ASPECT) */
+    {   /* a subnormal K (the fuzzer's): the metrics of the ellipse it nearly is */
+        egg_metrics e;
+        assert_int_equal(egg_shape_init(&s, 1.1999847412109375, 0.60012207031249998, 5.1755846730099782e-319), EGG_OK);
+        assert_int_equal(egg_shape_metrics(&s, &m), EGG_OK);
+        assert_int_equal(egg_shape_init(&s, 1.1999847412109375, 0.60012207031249998, 0.0), EGG_OK);
+        assert_int_equal(egg_shape_metrics(&s, &e), EGG_OK);
+        assert_true(fabs(m.perimeter - e.perimeter) <= 1e-15 * e.perimeter);
+        assert_true(fabs(m.roundness - e.roundness) <= 1e-12 && fabs(m.sphericity - e.sphericity) <= 1e-15);
+    }
     assert_int_equal(egg_shape_metrics(&s, NULL), EGG_EINVAL);
     assert_int_equal(egg_shape_metrics(NULL, &m), EGG_EINVAL);
     memset(&s, 0, sizeof s);
@@ -264,13 +275,12 @@ static void test_roundness(void **state) {
     print_message("roundness: worst relative difference %.3g from the reference\n", worst);
 }
 
-/* Every metric over a dense grid, K from 0 to 1 - 1e-12 and a/b from 1/20
+/* Every metric over a dense grid, K from 0 to 1 - 1e-9 (EGG_MAX_K) and a/b from 1/20
    to 20 at sizes 1e-6 to 1e3, against the graded long-double quadrature of
    metrics_reference.c; prints the worst relative difference per metric. */
 static void test_metrics_sweep(void **state) {
     const double Ks[] = {0, 1e-12, 1e-9, 1e-6, 1e-3, 0.02, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9,
-                         0.95, 0.99, 0.999, 1 - 1e-4, 1 - 1e-5, 1 - 1e-6, 1 - 1e-7, 1 - 1e-8, 1 - 1e-9, 1 - 1e-10,
-                         1 - 1e-11, 1 - 1e-12};
+                         0.95, 0.99, 0.999, 1 - 1e-4, 1 - 1e-5, 1 - 1e-6, 1 - 1e-7, 1 - 1e-8, EGG_MAX_K};
     const double abs_[] = {1.0 / 20, 1.0 / 10, 1.0 / 5, 1.0 / 2, 1.0 / 1.2, 1.0, 1.2, 2.0, 5.0, 10.0, 20.0};
     const double sizes[] = {1.0, 1e-6, 1e3};
     const char *names[] = {"area", "xc", "J", "perimeter", "bmax", "rbound", "roundness"};

@@ -54,6 +54,9 @@ contains
     call check(egg_shape_init(s, 1d0, 0d0, 0.3d0) == EGG_EINVAL, 'b <= 0 refused')
     call check(egg_shape_init(s, 1d0, 0.5d0, 1d0) == EGG_EINVAL, 'K = 1 refused')
     call check(egg_shape_init(s, 1d0, 0.5d0, -0.1d0) == EGG_EINVAL, 'K < 0 refused')
+    call check(egg_shape_init(s, EGG_MAX_ASPECT, 1d0, EGG_MAX_K) == EGG_OK, 'the range''s limits accepted')
+    call check(egg_shape_init(s, 2d0 * EGG_MAX_ASPECT, 1d0, 0.5d0) == EGG_EINVAL, 'a/b beyond the range refused')
+    call check(egg_shape_init(s, 1d0, 1d0, 1d0 - 1d-10) == EGG_EINVAL, 'K beyond the range refused')
   end subroutine test_shapes
 
   subroutine test_metrics()

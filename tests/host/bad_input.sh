@@ -54,6 +54,12 @@ case_ K_is_one "K = 1.0"
 scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.0 0.0007 0.3
 pair_coeff 2 2 0.001 0.0007 0.3" > a_not_positive.in
 case_ a_not_positive "a = 0.0"
+scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.001 1e-8 0.3
+pair_coeff 2 2 0.001 0.0007 0.3" > aspect_beyond_range.in
+case_ aspect_beyond_range "a/b and b/a must be at most 1e4"
+scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.001 0.0007 0.9999999999
+pair_coeff 2 2 0.001 0.0007 0.3" > K_beyond_range.in
+case_ K_beyond_range "K must be at most 1 - 1e-9"
 scene "dimension 2" "$good_pair" "pair_coeff 1 1 0.001 0.0007 0.3" > type_without_shape.in
 case_ type_without_shape "atom type 2 has no shape"
 scene "dimension 3" "$good_pair" "$good_shapes" > box_3d.in
