@@ -38,14 +38,10 @@ int main(void) {
         const egg_shape *s1 = &shapes[2 * i], *s2 = &shapes[2 * i + 1];
         double origin[2], normal[2];
         random_pair(&r, i % 3, &sp, &p);
-        egg_shape_init(&shapes[2 * i], p.a1, p.b1, p.K1);
-        egg_shape_init(&shapes[2 * i + 1], p.a2, p.b2, p.K2);
-        poses[2 * i] = p.q1;
-        poses[2 * i + 1] = p.q2;
-        shape_of[2 * i] = 2 * i;
-        shape_of[2 * i + 1] = 2 * i + 1;
-        pairs[i].i = 2 * i;
-        pairs[i].j = 2 * i + 1;
+        {
+            const double shape1[3] = {p.a1, p.b1, p.K1}, shape2[3] = {p.a2, p.b2, p.K2};
+            scene_pair(i, shape1, &p.q1, shape2, &p.q2, shapes, poses, shape_of, pairs);
+        }
         st = egg_touching(s1, &p.q1, s2, &p.q2, NULL, &t);
         printf("touching %d %d", st, t);
         st = egg_touching(s2, &p.q2, s1, &p.q1, NULL, &t);

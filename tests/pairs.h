@@ -82,4 +82,19 @@ static inline void random_pair(test_rng *r, int regime, const pair_space *sp, te
     p->q2.y = p->q1.y + (d + p->delta) * uy;
 }
 
+/* Pair k of a scene made of separate pairs: particles 2k and 2k + 1, each
+   with its own shape record, and the candidate pair (2k, 2k + 1). */
+static inline void scene_pair(int k, const double shape1[3], const egg_pose *q1, const double shape2[3],
+                              const egg_pose *q2, egg_shape *shapes, egg_pose *poses, int *shape_of,
+                              egg_pair *pairs) {
+    egg_shape_init(&shapes[2 * k], shape1[0], shape1[1], shape1[2]);
+    egg_shape_init(&shapes[2 * k + 1], shape2[0], shape2[1], shape2[2]);
+    poses[2 * k] = *q1;
+    poses[2 * k + 1] = *q2;
+    shape_of[2 * k] = 2 * k;
+    shape_of[2 * k + 1] = 2 * k + 1;
+    pairs[k].i = 2 * k;
+    pairs[k].j = 2 * k + 1;
+}
+
 #endif

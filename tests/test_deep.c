@@ -348,14 +348,10 @@ static void test_deep_batch(void **state) {
     for (i = 0; i < N; ++i) {
         deep_pair p;
         random_deep(&r, i % 3, 0.9, 3.0, &p);
-        egg_shape_init(&shapes[2 * i], p.a1, p.b1, p.K1);
-        egg_shape_init(&shapes[2 * i + 1], p.a2, p.b2, p.K2);
-        poses[2 * i] = p.q1;
-        poses[2 * i + 1] = p.q2;
-        shape_of[2 * i] = 2 * i;
-        shape_of[2 * i + 1] = 2 * i + 1;
-        pairs[i].i = 2 * i;
-        pairs[i].j = 2 * i + 1;
+        {
+            const double shape1[3] = {p.a1, p.b1, p.K1}, shape2[3] = {p.a2, p.b2, p.K2};
+            scene_pair(i, shape1, &p.q1, shape2, &p.q2, shapes, poses, shape_of, pairs);
+        }
     }
     assert_int_equal(egg_batch_contacts(2 * N, shapes, 2 * N, shape_of, poses, pairs, N, EGG_LEVEL_CONTACT, NULL, 1,
                                         which, contacts, N, &count, NULL),
