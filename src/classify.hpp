@@ -54,6 +54,7 @@ constexpr double kLightDepth = 0.2;
 // ---- facts of one shape, and of two ----
 
 inline bool is_high_k(const egg_shape &s) { return s.K > kHighK; }
+inline bool either_high_k(const egg_shape &s1, const egg_shape &s2) { return max2(s1.K, s2.K) > kHighK; }
 inline bool both_circles(const egg_shape &s1, const egg_shape &s2) {
     return s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
 }
@@ -63,7 +64,7 @@ inline bool both_circles(const egg_shape &s1, const egg_shape &s2) {
 inline int start_samples(const egg_shape &A, const egg_shape &B) {
     const double r = min2(max2(A.aspect, B.aspect), kMostSampledAspect);
     const int n = r <= kElongatedAspect ? 0 : 8 * static_cast<int>(std::ceil(r));
-    return max2(A.K, B.K) > kHighK && n < kHighKSamples ? kHighKSamples : n;
+    return either_high_k(A, B) && n < kHighKSamples ? kHighKSamples : n;
 }
 
 // How near a point of sh's frame is to the egg, for the test of deep pairs:
@@ -121,7 +122,7 @@ inline PairKind classify_shapes(const egg_shape &s1, const egg_shape &s2) {
     PairKind k{};
     k.circles = both_circles(s1, s2);
     if (k.circles) return k;  // (K = 0, a = b: nothing more to decide)
-    k.high_k = max2(s1.K, s2.K) > kHighK;
+    k.high_k = either_high_k(s1, s2);
     k.samples = start_samples(s1, s2);
     return k;
 }

@@ -9,7 +9,8 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     // scene can need; no query carries a special case for shapes beyond it.
     if (!(a >= 1e-50 && a <= 1e50) || !(b >= 1e-50 && b <= 1e50) || !(K >= 0.0 && K <= EGG_MAX_K))
         return EGG_EINVAL;
-    if (!((a > b ? a / b : b / a) <= EGG_MAX_ASPECT)) return EGG_EINVAL;
+    const double aspect = a > b ? a / b : b / a;
+    if (!(aspect <= EGG_MAX_ASPECT)) return EGG_EINVAL;
     egg_shape s{};
     s.a = a;
     s.b = b;
@@ -18,7 +19,7 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     s.K_over_a = K / a;
     s.inv_a2 = 1.0 / (a * a);
     s.inv_b2 = 1.0 / (b * b);
-    s.aspect = a > b ? a / b : b / a;
+    s.aspect = aspect;
     s.xc = s.kind == EGG_KIND_EGG ? mass_centre(a, K) : 0.0;
     s.rbound = bounding_radius(s);
     const double bm = widest_halfwidth(b, K);

@@ -219,7 +219,7 @@ Minimum ghost_bottom(const Obj &along, Minimum m, const Settings &set, Goal goal
 struct SampledValleys {
     static constexpr int kMost = 3;
     Start valley[kMost];
-    int count;
+    int count = 0;
 
     void keep(const Start &v) {
         int k = count < kMost ? count++ : kMost;
@@ -351,7 +351,6 @@ template <class Obj>
 Minimum newton_from(const Obj &obj, const TwoStarts &two, Samples smp, const Settings &set, Goal goal) {
     StartPool<Obj> pool{obj, {}, {}};
     SampledValleys valleys;
-    valleys.count = 0;
     gather_starts(pool, two, smp, &valleys);
     const Minimum m = search_best(pool, smp, set, goal);
     return smp.arc > 0.0 ? search_valleys(obj, valleys, m, set, goal) : m;
@@ -451,7 +450,7 @@ int gsl_samples(const egg_shape &A, const egg_shape &B) {
     // ... and for K near 1, some 40 samples across the flat blunt face, which
     // spans only 2 sqrt(2 (1 - K)) of t
     const double face = 90.0 / std::sqrt(1.0 - max2(A.K, B.K));
-    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size) + (max2(A.K, B.K) > kHighK ? face : 0.0);
+    const double n = 128.0 + 32.0 * (A.aspect + B.aspect + size) + (either_high_k(A, B) ? face : 0.0);
     return n > 8192.0 ? 8192 : static_cast<int>(n);
 }
 
@@ -555,6 +554,14 @@ int same_set_contact(const egg_shape &s1, const egg_shape &s2, const egg_pose &q
 Verdict gp_verdict(const GpResult &r) {
     return Verdict{r.touching, norm2(r.p1x - r.p2x, r.p1y - r.p2y) * r.touching};
 }
+
+// A tie: the same minimum values (to kTieValue relative: both solvers reach
+// a minimum's value to far better) at points farther apart than kTiePoints
+// times min(b1, b2) (far beyond the rounding of either solver's points, so
+// that check_tol = 0 still tells their rounding apart).
+constexpr double kTieValue = 1e-9;
+constexpr double kTiePoints = 1e-6;
+inline bool same_value(double f, double g) { return std::fabs(f - g) <= kTieValue * (1.0 + std::fabs(f)); }
 
 // Newton and GSL found the same minimum values at different points: a
 // minimum that is not unique (a ghost line crossing the other boundary

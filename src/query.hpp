@@ -74,14 +74,6 @@ inline int cross_checked(int status, const Verdict &newton, const Verdict &gsl, 
     return differ ? EGG_EMISMATCH : status;
 }
 
-// A tie: the same minimum values (to kTieValue relative: both solvers reach
-// a minimum's value to far better) at points farther apart than kTiePoints
-// times the scale (far beyond the rounding of either solver's points, so
-// that check_tol = 0 still tells their rounding apart).
-constexpr double kTieValue = 1e-9;
-constexpr double kTiePoints = 1e-6;
-inline bool same_value(double f, double g) { return std::fabs(f - g) <= kTieValue * (1.0 + std::fabs(f)); }
-
 // Status EGG_OK, EGG_ENOCONV or EGG_EMISMATCH; out fully written for
 // kContact, only touching, status and iterations for kTouching.
 int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
