@@ -43,7 +43,7 @@ endif()
 option(EGG_WITH_FORTRAN "Build the Fortran module eggcontact and its library eggcontact_fortran" ${EGG_HAVE_FORTRAN})
 set(EGG_MODULE_DIR ${CMAKE_BINARY_DIR}/fortran)
 
-set(EGG_SOURCES src/api.cpp src/batch.cpp src/broad_phase.cpp src/geometry.cpp src/gsl_solver.cpp src/metrics.cpp src/penetration.cpp src/query.cpp)
+set(EGG_SOURCES src/api.cpp src/batch.cpp src/broad_phase.cpp src/geometry.cpp src/gsl_solver.cpp src/metrics.cpp src/penetration.cpp src/point.cpp src/query.cpp)
 
 # One set of objects, position independent, for both the shared and the static library.
 add_library(eggcontact_objects OBJECT ${EGG_SOURCES})

@@ -74,7 +74,8 @@ module eggcontact
   end type egg_batch_stats
 
   public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
-            egg_contact_query, egg_penetration_query, egg_wall_query, egg_broad_phase, egg_batch_contacts, egg_strerror, &
+            egg_contact_query, egg_penetration_query, egg_wall_query, egg_point_query, egg_segment_query, &
+            egg_broad_phase, egg_batch_contacts, egg_strerror, &
             egg_version_string
 
   ! The queries whose options may be NULL: each name is generic over a call
@@ -92,6 +93,12 @@ module eggcontact
   interface egg_wall_query
     module procedure wall_query_opt, wall_query_default
   end interface egg_wall_query
+  interface egg_point_query
+    module procedure point_query_opt, point_query_default
+  end interface egg_point_query
+  interface egg_segment_query
+    module procedure segment_query_opt, segment_query_default
+  end interface egg_segment_query
 
   ! The C functions without optional arguments are bound directly.
   interface
@@ -174,6 +181,26 @@ module eggcontact
       type(egg_contact), intent(inout) :: out
       integer(c_int) :: c_wall_query
     end function c_wall_query
+
+    function c_point_query(s, q, point, opt, out) bind(C, name="egg_point_query")
+      import :: egg_shape, egg_pose, egg_contact, c_ptr, c_int, c_double
+      type(egg_shape), intent(in) :: s
+      type(egg_pose), intent(in) :: q
+      real(c_double), intent(in) :: point(2)
+      type(c_ptr), value :: opt
+      type(egg_contact), intent(inout) :: out
+      integer(c_int) :: c_point_query
+    end function c_point_query
+
+    function c_segment_query(s, q, end0, end1, opt, out) bind(C, name="egg_segment_query")
+      import :: egg_shape, egg_pose, egg_contact, c_ptr, c_int, c_double
+      type(egg_shape), intent(in) :: s
+      type(egg_pose), intent(in) :: q
+      real(c_double), intent(in) :: end0(2), end1(2)
+      type(c_ptr), value :: opt
+      type(egg_contact), intent(inout) :: out
+      integer(c_int) :: c_segment_query
+    end function c_segment_query
 
     function c_batch_contacts(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
                               contacts, capacity, count, stats) bind(C, name="egg_batch_contacts")
@@ -285,6 +312,44 @@ contains
     integer(c_int) :: status
     status = c_wall_query(s, q, origin, normal, c_null_ptr, out)
   end function wall_query_default
+
+  function point_query_opt(s, q, point, opt, out) result(status)
+    type(egg_shape), intent(in) :: s
+    type(egg_pose), intent(in) :: q
+    real(c_double), intent(in) :: point(2)
+    type(egg_options), intent(in), target :: opt
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_point_query(s, q, point, c_loc(opt), out)
+  end function point_query_opt
+
+  function point_query_default(s, q, point, out) result(status)
+    type(egg_shape), intent(in) :: s
+    type(egg_pose), intent(in) :: q
+    real(c_double), intent(in) :: point(2)
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_point_query(s, q, point, c_null_ptr, out)
+  end function point_query_default
+
+  function segment_query_opt(s, q, end0, end1, opt, out) result(status)
+    type(egg_shape), intent(in) :: s
+    type(egg_pose), intent(in) :: q
+    real(c_double), intent(in) :: end0(2), end1(2)
+    type(egg_options), intent(in), target :: opt
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_segment_query(s, q, end0, end1, c_loc(opt), out)
+  end function segment_query_opt
+
+  function segment_query_default(s, q, end0, end1, out) result(status)
+    type(egg_shape), intent(in) :: s
+    type(egg_pose), intent(in) :: q
+    real(c_double), intent(in) :: end0(2), end1(2)
+    type(egg_contact), intent(inout) :: out
+    integer(c_int) :: status
+    status = c_segment_query(s, q, end0, end1, c_null_ptr, out)
+  end function segment_query_default
 
   ! which, contacts and stats may each be absent (not wanted); opt absent
   ! means the defaults.  which and contacts hold `capacity` entries.

@@ -176,6 +176,23 @@ EGG_API int egg_wall_query(const egg_shape *s, const egg_pose *q,
                            const double origin[2], const double normal[2],
                            const egg_options *opt, egg_contact *out);
 
+/* Egg against a point (the corner of a wall, 1.0.0): touching when the point
+   is inside the egg; overlap is then its distance to the egg's boundary, p1
+   the boundary point nearest to it, p2 the point itself, point their
+   midpoint, and normal the boundary's outward unit normal at p1 (the way
+   the point must move to leave the egg). */
+EGG_API int egg_point_query(const egg_shape *s, const egg_pose *q, const double point[2],
+                            const egg_options *opt, egg_contact *out);
+
+/* Egg against the segment from end0 to end1 (1.0.0): a finite, two-sided
+   wall, whose free side is the side of the egg's mass centre (for a centre
+   on its line, the left of end0 -> end1).  The contact is egg_wall_query's
+   against the segment's line when its p2 lies on the segment, else
+   egg_point_query's against the end nearer to that p2 (README, "Walls,
+   segments and points").  EGG_EINVAL when end0 == end1. */
+EGG_API int egg_segment_query(const egg_shape *s, const egg_pose *q, const double end0[2],
+                              const double end1[2], const egg_options *opt, egg_contact *out);
+
 /* ---- Scenes: many particles at once ----
    A scene is n particles; particle i has the shape shapes[shape_of[i]]
    (many particles share a few shape records) and the pose poses[i].

@@ -137,6 +137,23 @@ int egg_wall_query(const egg_shape *s, const egg_pose *q, const double origin[2]
     return egg::wall_query(*s, *q, origin, normal, set, out);
 }
 
+int egg_point_query(const egg_shape *s, const egg_pose *q, const double point[2], const egg_options *opt,
+                    egg_contact *out) {
+    egg::Settings set;
+    if (!out || !egg::shape_valid(s) || !finite_pose(q) || !finite2(point) || !read_options(opt, &set))
+        return fail(out, EGG_EINVAL);
+    return egg::point_query(*s, *q, point, set, out);
+}
+
+int egg_segment_query(const egg_shape *s, const egg_pose *q, const double end0[2], const double end1[2],
+                      const egg_options *opt, egg_contact *out) {
+    egg::Settings set;
+    if (!out || !egg::shape_valid(s) || !finite_pose(q) || !finite2(end0) || !finite2(end1) ||
+        (end0[0] == end1[0] && end0[1] == end1[1]) || !read_options(opt, &set))
+        return fail(out, EGG_EINVAL);
+    return egg::segment_query(*s, *q, end0, end1, set, out);
+}
+
 int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
                     double margin, egg_pair *pairs, int capacity, int *count) {
     if (count) *count = 0;
@@ -177,7 +194,7 @@ const char *egg_strerror(int status) {
         return "invalid argument: NULL pointer, NaN or Inf, a or b not in [1e-50, 1e50], a/b or b/a above "
                "1e4 (EGG_MAX_ASPECT), K not in [0, 1 - 1e-9] (EGG_MAX_K), a shape not made by egg_shape_init, or bad options (solver unknown, max_iter not in "
                "[1, 100000], tol not > 0, check_tol < 0), or a bad scene (index out of range, a pair i == j, "
-               "negative count or capacity, unknown level), or a wall so far from the egg that their "
+               "negative count or capacity, unknown level), a segment whose two ends are the same point, or a wall so far from the egg that their "
                "coordinates' differences (or the contact's points) overflow";
     case EGG_ENOCONV: return "solver did not converge within max_iter; the result is its best estimate";
     case EGG_EMISMATCH: return "EGG_SOLVER_CHECKED: the Newton and GSL solvers disagree beyond check_tol";

@@ -89,6 +89,12 @@ int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &
 int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
                const Settings &set, egg_contact *out);
 
+// An egg against a point and against a segment (point.cpp); the point and
+// the ends finite, the ends distinct.
+int point_query(const egg_shape &s, const egg_pose &q, const double point[2], const Settings &set,
+                egg_contact *out);
+int segment_query(const egg_shape &s, const egg_pose &q, const double end0[2], const double end1[2],
+                  const Settings &set, egg_contact *out);
 
 // ---- shared with the batch path (batch.cpp) ----
 

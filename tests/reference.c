@@ -235,6 +235,49 @@ long double ref_wall(const ref_egg *e, const double o[2], const double n[2], lon
     return best;
 }
 
+/* Distance from a global point to e's boundary: the nearest of the dense
+   samples, refined by ternary search on each side of it (the squared
+   distance is unimodal near its minimum); every sampled local minimum is
+   refined, the least kept.  Inside by the implicit function, in long double. */
+static long double ref_point_d2(const ref_egg *e, long double t, const double p[2], long double g[2]) {
+    long double x, y;
+    ref_local_point(e, t, &x, &y);
+    x -= e->xc;
+    g[0] = e->cth * x - e->sth * y + e->x;
+    g[1] = e->sth * x + e->cth * y + e->y;
+    return (g[0] - p[0]) * (g[0] - p[0]) + (g[1] - p[1]) * (g[1] - p[1]);
+}
+
+long double ref_point(const ref_egg *e, const double p[2], int *inside, long double p1[2]) {
+    static long double d2[REF_SAMPLES];
+    const long double h = 2.0L * REF_PI / REF_SAMPLES;
+    long double best = INFINITY, g[2], lx, ly, xi, eta;
+    int i, k;
+    for (i = 0; i < REF_SAMPLES; ++i) d2[i] = ref_point_d2(e, i * h, p, g);
+    for (i = 0; i < REF_SAMPLES; ++i) {
+        long double lo, hi, v;
+        if (!(d2[i] <= d2[(i + REF_SAMPLES - 1) % REF_SAMPLES] && d2[i] <= d2[(i + 1) % REF_SAMPLES])) continue;
+        lo = (i - 1) * h;
+        hi = (i + 1) * h;
+        for (k = 0; k < 200; ++k) {
+            const long double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+            if (ref_point_d2(e, m1, p, g) < ref_point_d2(e, m2, p, g)) hi = m2; else lo = m1;
+        }
+        v = ref_point_d2(e, 0.5L * (lo + hi), p, g);
+        if (v < best) {
+            best = v;
+            p1[0] = g[0];
+            p1[1] = g[1];
+        }
+    }
+    lx = e->cth * (p[0] - e->x) + e->sth * (p[1] - e->y) + e->xc;
+    ly = -e->sth * (p[0] - e->x) + e->cth * (p[1] - e->y);
+    xi = lx / e->a;
+    eta = ly / e->b;
+    *inside = fabsl(xi) < 1 && xi * xi + eta * eta * (1 + e->K * xi) < 1;
+    return sqrtl(best);
+}
+
 /* Support of e along the global unit direction (nx, ny): the largest
    n . (p - c) over the boundary, c the mass centre; the point p - c (global
    axes).  48 samples, then golden section around the best (unimodal on a

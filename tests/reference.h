@@ -39,6 +39,10 @@ void ref_gp(const ref_egg *e1, const ref_egg *e2, ref_contact *out);
 /* Egg against the half-plane {n . (p - o) < 0}: least n . (p - o) over the boundary. */
 long double ref_wall(const ref_egg *e, const double o[2], const double n[2], long double p1[2]);
 
+/* Distance from the global point p to the boundary (the nearest point p1);
+   *inside: p lies inside the egg. */
+long double ref_point(const ref_egg *e, const double p[2], int *inside, long double p1[2]);
+
 /* Minimum translation distance (docs/definitions.md, "The true depth"): the least
    s(n) = h1(n) + h2(-n) - n . (c2 - c1) over 512 directions, refined by
    golden section; n, and the support points (global). Positive iff touching. */

@@ -204,6 +204,16 @@ contains
                'wall query, opt left out by position')
     up = [0d0, 0d0]
     call check(egg_wall_query(circle, q, origin, up, out=c) == EGG_EINVAL, 'zero wall normal refused')
+    ! the corner (3, 3.5) of a wall is 0.5 inside the circle about (3, 4)
+    call check(egg_point_query(circle, q, [3d0, 3.5d0], out=c) == EGG_OK, 'point query, opt absent')
+    call check(c%touching == 1 .and. abs(c%overlap - 0.25d0) < 1d-15, 'point 0.5 from the centre: depth 0.25')
+    call check(abs(c%normal(2) + 1d0) < 1d-15 .and. abs(c%normal(1)) < 1d-15, 'point normal outward, down')
+    call check(egg_point_query(circle, q, [3d0, 3.5d0], o, c) == EGG_OK .and. c%touching == 1, 'point query, opt present')
+    ! a segment y = 3.5 ending below the centre: the wall's contact on the span
+    call check(egg_segment_query(circle, q, [0d0, 3.5d0], [3.2d0, 3.5d0], out=c) == EGG_OK, 'segment query')
+    call check(c%touching == 1 .and. abs(c%overlap - 0.25d0) < 1d-15, 'segment under the circle: overlap 0.25')
+    call check(egg_segment_query(circle, q, [0d0, 3.5d0], [0d0, 3.5d0], o, c) == EGG_EINVAL, &
+               'segment with equal ends refused')
   end subroutine test_wall
 
   ! The Fortran call and the C call give the same bits.
