@@ -135,7 +135,7 @@ $(BUILD)/examples/settle: examples/fortran/settle.f90 examples/fortran/pairforce
 MPICXX ?= mpicxx
 LIGGGHTS_INCLUDE ?= /usr/include/liggghts
 HOST_STYLES := liggghts/register.cpp liggghts/pair_egg.cpp liggghts/fix_egg_history.cpp liggghts/fix_nve_egg.cpp \
-               liggghts/fix_wall_egg.cpp
+               liggghts/fix_wall_egg.cpp liggghts/fix_insert_egg.cpp liggghts/compute_egg.cpp
 host: $(BUILD)/host/liggghts-egg $(BUILD)/host/egg-svg
 
 $(BUILD)/host/liggghts-egg: liggghts/driver.cpp $(HOST_STYLES) $(wildcard liggghts/*.hpp) $(STATIC)

@@ -42,7 +42,7 @@ message(STATUS "LIGGGHTS host: ${LIGGGHTS_LIBRARY}")
 set(EGG_HOST_BUILT ON PARENT_SCOPE)
 
 # the styles, shared by the driver and the host tests
-add_library(egg_host STATIC register.cpp pair_egg.cpp fix_egg_history.cpp fix_nve_egg.cpp fix_wall_egg.cpp)
+add_library(egg_host STATIC register.cpp pair_egg.cpp fix_egg_history.cpp fix_nve_egg.cpp fix_wall_egg.cpp fix_insert_egg.cpp compute_egg.cpp)
 set_target_properties(egg_host PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
 # LIGGGHTS' headers as system headers: their own warnings are not ours
 target_include_directories(egg_host SYSTEM PUBLIC ${LIGGGHTS_INCLUDE_DIR})

@@ -5,9 +5,12 @@
 #ifndef EGG_STYLES_HPP
 #define EGG_STYLES_HPP
 
+#include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "compute.h"
 #include "eggcontact.h"
 #include "fix.h"
 #include "force_law.hpp"
@@ -21,6 +24,7 @@ class FixPropertyAtom;
 
 namespace egg_host {
 
+using LAMMPS_NS::bigint;
 using LAMMPS_NS::tagint;
 
 // Adds the egg styles to an instance's style tables (before any input).
@@ -41,6 +45,10 @@ public:
     void coeff(int narg, char **arg) override;
     void init_style() override;
     double init_one(int i, int j) override;
+    void write_restart(FILE *fp) override;
+    void read_restart(FILE *fp, const int major, const int minor) override;
+    void write_restart_settings(FILE *fp) override;
+    void read_restart_settings(FILE *fp, const int major, const int minor) override;
 
     // for fix nve/egg, fix wall/egg and the tests
     const egg_shape &shape(int type) const { return shapes_[type - 1]; }
@@ -58,6 +66,7 @@ public:
     int last_count() const { return ncontacts_; }
     const int *last_which() const { return which_.data(); }
     const egg_contact *last_contacts() const { return contacts_.data(); }
+    const PairForce *last_forces() const { return forces_.data(); }  // on the lower-ID atom, by contact
     const std::vector<egg_pose> &last_poses() const { return poses_; }
     const std::vector<int> &last_shape_of() const { return shape_of_; }
     const std::vector<egg_shape> &shapes() const { return shapes_; }
@@ -87,6 +96,7 @@ private:
     std::vector<egg_pair> pairs_;
     std::vector<int> which_;
     std::vector<egg_contact> contacts_;
+    std::vector<PairForce> forces_;
     int ncontacts_ = 0;
     int contact_count_ = 0;
     double largest_overlap_ = 0.0;
@@ -127,6 +137,10 @@ public:
     void set_arrays(int i) override;
     int pack_exchange(int i, double *buf) override;
     int unpack_exchange(int nlocal, double *buf) override;
+    int pack_restart(int i, double *buf) override;
+    void unpack_restart(int nlocal, int nth) override;
+    int size_restart(int i) override;
+    int maxsize_restart() override;
     double memory_usage() override;
     double compute_scalar() override;  // f_egg_history: the most springs one egg holds
 
@@ -175,34 +189,174 @@ private:
     std::vector<double> inertia_per_mass_;  // J / A by type - 1
 };
 
+// A number of an input line or an equal-style variable (v_NAME), read when used.
+struct InputValue {
+    double number = 0.0;
+    std::string variable;  // empty: the number
+    int index = -1;        // the variable's, found at init
+    void parse(LAMMPS_NS::Error *error, const std::string &what, const char *text, NumberRange range);
+    void init(LAMMPS_NS::LAMMPS *lmp, const std::string &what);
+    double value(LAMMPS_NS::LAMMPS *lmp) const;
+};
+
+// One contact of a wall with an egg, as the last post_force found it.
+struct WallContact {
+    int i;                 // the egg (local index)
+    egg_contact contact;   // from the egg towards the wall
+    double f[2];           // force on the egg
+    double fn, ft;         // normal (repulsive positive) and tangential force on the egg
+};
+
 class FixWallEgg : public LAMMPS_NS::Fix {
 public:
-    static constexpr int kMaxPlanes = 4;
+    static constexpr int kMaxWalls = 8;
     FixWallEgg(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
     ~FixWallEgg() override;
     int setmask() override;
     void init() override;
     void setup(int vflag) override;
+    void initial_integrate(int vflag) override;
     void post_force(int vflag) override;
+    int modify_param(int narg, char **arg) override;
     double compute_scalar() override;  // f_ID: the walls' spring energy
+    double compute_vector(int n) override;  // f_ID[1..7]: force, stress, position, velocity
     void grow_arrays(int nmax) override;
     void copy_arrays(int i, int j, int delflag) override;
     void set_arrays(int i) override;
     int pack_exchange(int i, double *buf) override;
     int unpack_exchange(int nlocal, double *buf) override;
+    void write_restart(FILE *fp) override;
+    void restart(char *buf) override;
+    int pack_restart(int i, double *buf) override;
+    void unpack_restart(int nlocal, int nth) override;
+    int size_restart(int) override { return 2 * kMaxWalls + 1; }
+    int maxsize_restart() override { return 2 * kMaxWalls + 1; }
+
+    // this rank's contacts at the last post_force (for compute contact/egg/local)
+    const std::vector<WallContact> &last_contacts() const { return contacts_; }
 
 private:
-    struct Plane {
-        double origin[2];
-        double normal[2];  // out of the solid, into the box
+    enum class Kind { kLine, kSegment };
+    struct Wall {
+        Kind kind;
+        double p[2];  // a point of the line / the first end, as given
+        double q[2];  // the line's normal (out of the solid) / the second end
+        std::string name;  // for messages
     };
-    void behind(int i, int w) const;
+    struct Servo {
+        bool on = false;
+        InputValue target;  // force per unit length, compressive positive
+        double vel_max = 0.0, kp = 0.0, ki = 0.0, kd = 0.0;
+    };
+    void parse_servo(int narg, char **arg, int *iarg);
+    void behind(int i, const Wall &w) const;
+    void normal_of(const Wall &w, double n[2]) const;  // the servo's axis: a line's normal, a segment's left
+    double length();  // for the stress: `length`, or a single segment's own
+    void reduce_force();  // force_all_ from every rank's force_mine_, once per force
+    void servo_velocity();
 
-    Plane planes_[kMaxPlanes];
-    int nplanes_ = 0;
+    Wall walls_[kMaxWalls];
+    int nwalls_ = 0;
+    InputValue vel_[2];       // set velocity (vel VX VY)
+    bool moving_ = false;
+    Servo servo_;
+    bool servo_paused_ = false;  // fix_modify: moving at a set velocity or stopped instead
+    InputValue length_;
+    bool has_length_ = false;
+    double mu_ = 0.0;  // the walls' friction coefficient (pair_style egg's unless given)
+    bool has_mu_ = false;
+    // the walls' motion: displacement from the given positions and velocity
+    double shift_[2] = {0.0, 0.0};
+    double v_[2] = {0.0, 0.0};
+    // the servo's state: integral of the error, last normal force
+    double error_sum_ = 0.0, last_force_ = 0.0;
+    bool have_last_force_ = false;
+    // the force the eggs put on the walls: this rank's and all ranks' (at the last reduce)
+    double force_mine_[2] = {0.0, 0.0}, force_all_[2] = {0.0, 0.0};
+    bigint reduced_at_ = -1;
     double energy_ = 0.0;  // this rank's, at the last post_force
     PairEgg *pair_ = nullptr;
-    double **shear_ = nullptr;  // 2 per plane
+    double **shear_ = nullptr;  // 2 per wall
+    std::vector<WallContact> contacts_;
+};
+
+class FixInsertEgg : public LAMMPS_NS::Fix {
+public:
+    FixInsertEgg(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+    int setmask() override;
+    void init() override;
+    void pre_exchange() override;
+    double compute_scalar() override;  // f_ID: the eggs inserted so far
+
+private:
+    void insert();
+    void create(int type, tagint tag, const egg_pose &q, const egg_shape &s);
+    double uniform();  // in [0, 1), 53 random bits
+    unsigned long long seed_ = 0;
+    std::string region_;
+    int iregion_ = -1;
+    int number_ = 0, every_ = 0, max_attempts_ = 1000;
+    std::vector<double> types_, fractions_;
+    double density_ = 0.0, vel_[2] = {0.0, 0.0};
+    std::mt19937_64 random_;
+    bigint inserted_ = 0;
+    PairEgg *pair_ = nullptr;
+};
+
+// One contact of the last force computation, as the computes give it: i the
+// egg of the lower atom ID (an egg-egg pair belongs to the rank that owns
+// i), j the partner's atom ID or 0 for a wall; normal from i towards j (or
+// the wall), f the force on i, fn its normal part (repulsive positive), ft
+// its part along the normal turned +90 degrees; l from i's mass centre to
+// j's (for a wall, to the contact point), so that the average stress is
+// -(1/A) sum l f.
+struct ContactRow {
+    tagint i, j;
+    int local_i, local_j;  // local indices (-1: a wall)
+    double point[2], normal[2], overlap, fn, ft, f[2], l[2];
+};
+
+// This rank's contacts of the last force computation (pairs with both eggs
+// in the group, wall contacts of eggs in it), pairs first.
+std::vector<ContactRow> contact_rows(LAMMPS_NS::LAMMPS *lmp, int groupbit);
+
+class ComputeEggLocal : public LAMMPS_NS::Compute {
+public:
+    ComputeEggLocal(LAMMPS_NS::LAMMPS *lmp, int &iarg, int narg, char **arg);
+    ~ComputeEggLocal() override;
+    void init() override {}
+    void compute_local() override;
+    double memory_usage() override;
+
+private:
+    double **rows_ = nullptr;
+    int capacity_ = 0;
+};
+
+class ComputeEggAtom : public LAMMPS_NS::Compute {
+public:
+    ComputeEggAtom(LAMMPS_NS::LAMMPS *lmp, int &iarg, int narg, char **arg);
+    ~ComputeEggAtom() override;
+    void init() override {}
+    void compute_peratom() override;
+    double memory_usage() override;
+
+private:
+    double *count_ = nullptr;
+    int nmax_ = 0;
+};
+
+class ComputeEggFabric : public LAMMPS_NS::Compute {
+public:
+    static constexpr int kSize = 8;
+    ComputeEggFabric(LAMMPS_NS::LAMMPS *lmp, int &iarg, int narg, char **arg);
+    void init() override;
+    void compute_vector() override;
+
+private:
+    InputValue area_;
+    bool has_area_ = false;
+    double values_[kSize] = {0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 }  // namespace egg_host

@@ -22,17 +22,20 @@ FixEggHistory::FixEggHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg,
 {
     if (narg != 3) error->all(FLERR, "fix egg/history is made by pair_style egg and takes no arguments");
     create_attribute = 1;
+    restart_peratom = 1;  // the springs are in the restart file: a run continues exactly
     scalar_flag = 1;
     global_freq = 1;
     extscalar = 0;
     grow_arrays(atom->nmax);
     atom->add_callback(0);
+    atom->add_callback(1);
     for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
 FixEggHistory::~FixEggHistory()
 {
     atom->delete_callback(id, 0);
+    atom->delete_callback(id, 1);
     memory->destroy(count_);
     memory->destroy(first_);
 }
@@ -82,6 +85,27 @@ int FixEggHistory::unpack_exchange(int nlocal, double *buf)
     }
     return m;
 }
+
+// The restart file: an atom's springs as exchanged, after the count of
+// doubles that LAMMPS' per-atom restart records lead with.
+int FixEggHistory::pack_restart(int i, double *buf)
+{
+    const int n = pack_exchange(i, buf + 1);
+    buf[0] = n + 1;
+    return n + 1;
+}
+
+void FixEggHistory::unpack_restart(int nlocal, int nth)
+{
+    double **extra = atom->extra;
+    int m = 0;
+    for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+    unpack_exchange(nlocal, &extra[nlocal][m + 1]);
+}
+
+int FixEggHistory::size_restart(int i) { return 2 + kPerSpring * count_[i]; }
+
+int FixEggHistory::maxsize_restart() { return 2 + kPerSpring * most(atom->nlocal); }
 
 double FixEggHistory::memory_usage()
 {

@@ -49,9 +49,9 @@ PairEgg::PairEgg(LAMMPS *lmp) : Pair(lmp)
 {
     single_enable = 0;
     no_virial_fdotr_compute = 1;
-    // restart files hold no shapes or force law: give pair_style and
-    // pair_coeff again after read_restart (the angles are in the file)
-    restartinfo = 0;
+    // restart files hold the force law, the options and the shapes (the
+    // angles and springs are the fixes'): a run continues exactly
+    restartinfo = 1;
     egg_options_default(&options_);
 }
 
@@ -315,6 +315,7 @@ void PairEgg::compute(int eflag, int vflag)
     const bool advance = !update->setupflag;
     const bool springs = law_.tangential && history_;
     if (springs && advance) history_->begin(nlocal);
+    forces_.resize(ncontacts_);
     contact_count_ = 0;
     largest_overlap_ = 0.0;
 
@@ -331,6 +332,7 @@ void PairEgg::compute(int eflag, int vflag)
             else history_->find(j, tag[i], shear);
         }
         const PairForce pf = contact_force(law_, en, c.point, c.overlap, bi, bj, meff, update->dt, shear, advance);
+        forces_[k] = pf;
         if (i < nlocal) {
             contact_count_++;
             largest_overlap_ = std::max(largest_overlap_, c.overlap / std::min(shapes_[shape_of_[i]].b, shapes_[shape_of_[j]].b));
@@ -356,6 +358,82 @@ void PairEgg::compute(int eflag, int vflag)
         }
     }
     if (springs && advance) history_->commit(nlocal);
+}
+
+// ---- restart files: the force law, the options, the shapes ----
+
+namespace {
+constexpr int kLawDoubles = 7;  // kn kt gamman gammat mu tol check_tol
+}
+
+void PairEgg::write_restart_settings(FILE *fp)
+{
+    const double law[kLawDoubles] = {law_.kn, law_.kt, law_.gamman, law_.gammat, law_.mu, options_.tol,
+                                     options_.check_tol};
+    const int flags[4] = {law_.tangential ? 1 : 0, definition_ == ContactDefinition::GP ? 1 : 0, options_.solver,
+                          options_.max_iter};
+    std::fwrite(law, sizeof(double), kLawDoubles, fp);
+    std::fwrite(flags, sizeof(int), 4, fp);
+}
+
+void PairEgg::read_restart_settings(FILE *fp, const int, const int)
+{
+    double law[kLawDoubles];
+    int flags[4];
+    if (comm->me == 0) {
+        if (std::fread(law, sizeof(double), kLawDoubles, fp) != kLawDoubles || std::fread(flags, sizeof(int), 4, fp) != 4)
+            error->one(FLERR, "pair_style egg: the restart file ends inside the pair's settings");
+    }
+    MPI_Bcast(law, kLawDoubles, MPI_DOUBLE, 0, world);
+    MPI_Bcast(flags, 4, MPI_INT, 0, world);
+    law_.kn = law[0];
+    law_.kt = law[1];
+    law_.gamman = law[2];
+    law_.gammat = law[3];
+    law_.mu = law[4];
+    egg_options_default(&options_);
+    options_.tol = law[5];
+    options_.check_tol = law[6];
+    law_.tangential = flags[0] != 0;
+    definition_ = flags[1] ? ContactDefinition::GP : ContactDefinition::DEPTH;
+    options_.solver = flags[2];
+    options_.max_iter = flags[3];
+}
+
+// Per type: has a shape, then a, b, K (the derived fields are remade by
+// egg_shape_init, to the same bits).
+void PairEgg::write_restart(FILE *fp)
+{
+    write_restart_settings(fp);
+    for (int t = 1; t <= atom->ntypes; t++) {
+        const int has = has_shape_[t] ? 1 : 0;
+        std::fwrite(&has, sizeof(int), 1, fp);
+        if (has) {
+            const double abk[3] = {shapes_[t - 1].a, shapes_[t - 1].b, shapes_[t - 1].K};
+            std::fwrite(abk, sizeof(double), 3, fp);
+        }
+    }
+}
+
+void PairEgg::read_restart(FILE *fp, const int major, const int minor)
+{
+    read_restart_settings(fp, major, minor);
+    allocate();
+    for (int t = 1; t <= atom->ntypes; t++) {
+        int has = 0;
+        double abk[3] = {0.0, 0.0, 0.0};
+        if (comm->me == 0) {
+            if (std::fread(&has, sizeof(int), 1, fp) != 1 || (has && std::fread(abk, sizeof(double), 3, fp) != 3))
+                error->one(FLERR, "pair_style egg: the restart file ends inside the shapes");
+        }
+        MPI_Bcast(&has, 1, MPI_INT, 0, world);
+        MPI_Bcast(abk, 3, MPI_DOUBLE, 0, world);
+        if (!has) continue;
+        if (egg_shape_init(&shapes_[t - 1], abk[0], abk[1], abk[2]) != EGG_OK)
+            error->all(FLERR, "pair_style egg: the restart file holds a shape egg_shape_init refuses");
+        egg_shape_metrics(&shapes_[t - 1], &metrics_[t - 1]);
+        has_shape_[t] = true;
+    }
 }
 
 void stop_one(LAMMPS *lmp, const char *file, int line, const std::string &msg)

@@ -19,6 +19,12 @@ add_test(NAME host_bad_input
 add_test(NAME host_polydisperse
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/polydisperse.sh $<TARGET_FILE:liggghts-egg> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/polydisperse)
+# a run split by write_restart / read_restart equals the whole run to the bit
+foreach(_ranks 1 2)
+  add_test(NAME host_restart_${_ranks}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:liggghts-egg> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/restart_${_ranks} ${_ranks})
+endforeach()
 # an elastic gas keeps its energy with the default contact
 add_test(NAME host_energy
          COMMAND sh ${PROJECT_SOURCE_DIR}/bench/gas-energy $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/energy test)
