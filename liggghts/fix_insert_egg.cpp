@@ -224,7 +224,10 @@ void FixInsertEgg::insert()
     MPI_Allreduce(&maxtag, &maxtag_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
 
     Region *region = domain->regions[iregion_];
-    const double lo[2] = {region->extent_xlo, region->extent_ylo}, hi[2] = {region->extent_xhi, region->extent_yhi};
+    // the region's bounding box within the simulation box (a region bounded
+    // by INF reaches beyond it)
+    const double lo[2] = {std::max(region->extent_xlo, domain->boxlo[0]), std::max(region->extent_ylo, domain->boxlo[1])};
+    const double hi[2] = {std::min(region->extent_xhi, domain->boxhi[0]), std::min(region->extent_yhi, domain->boxhi[1])};
     int inserted = 0;
     for (int n = 0; n < number_; n++) {
         bool placed = false;

@@ -364,7 +364,8 @@ void FixWallEgg::reduce_force()
 // LIGGGHTS' servo law (its fix mesh/surface/stress/servo, PID on the
 // relative error of the force): v = vel_max (kp e + ki sum(e dt) + kd de/dt)
 // / target along the wall's normal, capped at vel_max, the integral held
-// back while capped (anti-windup).  e = target - the eggs' normal force.
+// back while capped (anti-windup).  e = target - the eggs' normal force
+// (its mean over two steps).
 void FixWallEgg::servo_velocity()
 {
     reduce_force();
@@ -374,12 +375,16 @@ void FixWallEgg::servo_velocity()
     const double target = servo_.target.value(lmp) * length();
     if (!(target > 0.0)) stop_one(lmp, FLERR, "fix wall/egg: servo target_val times the length must be positive");
     const double dt = update->dt;
-    const double error = target - force;
     if (update->setupflag || !have_last_force_) {
         last_force_ = force;
         have_last_force_ = true;
         if (update->setupflag) return;  // (the set-up only reads the force)
     }
+    // The error of the mean force of this step and the last: the wall's own
+    // damping (gamman times its speed) feeds its speed back into the force
+    // within one step, which can lock a servo into an oscillation of period
+    // two; the mean does not see it (stable up to twice the gain).
+    const double error = target - 0.5 * (force + last_force_);
     error_sum_ += error * dt;
     const double rate = -(force - last_force_) / dt;
     last_force_ = force;

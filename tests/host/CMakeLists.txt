@@ -5,6 +5,10 @@ add_executable(host_check host_check.cpp)
 set_target_properties(host_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 target_compile_options(host_check PRIVATE -Wall -Wextra)
 target_link_libraries(host_check PRIVATE egg_host)
+add_executable(lab_check lab_check.cpp)
+set_target_properties(lab_check PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_compile_options(lab_check PRIVATE -Wall -Wextra)
+target_link_libraries(lab_check PRIVATE egg_host)
 
 add_test(NAME host_circles_match_gran
          COMMAND sh -c "$<TARGET_FILE:host_check> circles && $<TARGET_FILE:host_check> circles-run")
@@ -19,6 +23,11 @@ add_test(NAME host_bad_input
 add_test(NAME host_polydisperse
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/polydisperse.sh $<TARGET_FILE:liggghts-egg> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/polydisperse)
+# the experiment tools: insertion, the contacts' output, walls that move and hold a stress
+foreach(_what insert contacts walls)
+  add_test(NAME host_lab_${_what}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:lab_check> ${_what})
+endforeach()
 # a run split by write_restart / read_restart equals the whole run to the bit
 foreach(_ranks 1 2)
   add_test(NAME host_restart_${_ranks}

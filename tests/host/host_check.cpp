@@ -34,75 +34,13 @@
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
+#include "instance.hpp"
 
 using namespace LAMMPS_NS;
 
+using namespace host_test;
+
 namespace {
-
-int failures = 0;
-
-void check(bool ok, const char *what)
-{
-    if (!ok) failures++;
-    std::printf("%s %s\n", ok ? "ok:  " : "FAIL:", what);
-}
-
-// One LIGGGHTS instance with the egg styles, quiet, fed command by command.
-struct Instance {
-    LAMMPS *lmp;
-    explicit Instance(MPI_Comm comm)
-    {
-        const char *args[] = {"host_check", "-screen", "none", "-log", "none"};
-        lmp = new LAMMPS(5, const_cast<char **>(args), comm);
-        egg_host::register_styles(lmp);
-    }
-    ~Instance() { delete lmp; }
-    void run(const std::string &lines)
-    {
-        size_t start = 0;
-        while (start < lines.size()) {
-            size_t end = lines.find('\n', start);
-            if (end == std::string::npos) end = lines.size();
-            const std::string line = lines.substr(start, end - start);
-            if (!line.empty()) lmp->input->one(line.c_str());
-            start = end + 1;
-        }
-    }
-};
-
-// Per-atom state by atom ID, gathered to rank 0 of the instance's world.
-struct State {
-    std::map<int, std::vector<double>> atoms;  // id -> x y vx vy omega fx fy torque
-};
-
-State gather(Instance &in)
-{
-    Atom *atom = in.lmp->atom;
-    std::vector<double> mine;
-    for (int i = 0; i < atom->nlocal; i++) {
-        const double row[9] = {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1], atom->v[i][0],
-                               atom->v[i][1], atom->omega[i][2], atom->f[i][0], atom->f[i][1], atom->torque[i][2]};
-        mine.insert(mine.end(), row, row + 9);
-    }
-    MPI_Comm world = in.lmp->world;
-    int nprocs, me;
-    MPI_Comm_size(world, &nprocs);
-    MPI_Comm_rank(world, &me);
-    int n = static_cast<int>(mine.size());
-    std::vector<int> counts(nprocs), offsets(nprocs, 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-    int total = 0;
-    for (int p = 0; p < nprocs; p++) {
-        offsets[p] = total;
-        total += counts[p];
-    }
-    std::vector<double> all(me == 0 ? total : 0);
-    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, world);
-    State s;
-    for (size_t k = 0; k + 9 <= all.size(); k += 9)
-        s.atoms[static_cast<int>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + 9);
-    return s;
-}
 
 // ---- circles: pair_style egg against pair_style gran ----
 
