@@ -57,16 +57,9 @@ struct State {
     std::map<int, std::vector<double>> atoms;  // id -> x y vx vy omega fx fy torque
 };
 
-inline State gather(Instance &in)
+// Every rank's numbers, gathered to rank 0 in the order of the ranks.
+inline std::vector<double> gather_rows(MPI_Comm world, const std::vector<double> &mine)
 {
-    Atom *atom = in.lmp->atom;
-    std::vector<double> mine;
-    for (int i = 0; i < atom->nlocal; i++) {
-        const double row[9] = {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1], atom->v[i][0],
-                               atom->v[i][1], atom->omega[i][2], atom->f[i][0], atom->f[i][1], atom->torque[i][2]};
-        mine.insert(mine.end(), row, row + 9);
-    }
-    MPI_Comm world = in.lmp->world;
     int nprocs, me;
     MPI_Comm_size(world, &nprocs);
     MPI_Comm_rank(world, &me);
@@ -80,6 +73,19 @@ inline State gather(Instance &in)
     }
     std::vector<double> all(me == 0 ? total : 0);
     MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, world);
+    return all;
+}
+
+inline State gather(Instance &in)
+{
+    Atom *atom = in.lmp->atom;
+    std::vector<double> mine;
+    for (int i = 0; i < atom->nlocal; i++) {
+        const double row[9] = {static_cast<double>(atom->tag[i]), atom->x[i][0], atom->x[i][1], atom->v[i][0],
+                               atom->v[i][1], atom->omega[i][2], atom->f[i][0], atom->f[i][1], atom->torque[i][2]};
+        mine.insert(mine.end(), row, row + 9);
+    }
+    const std::vector<double> all = gather_rows(in.lmp->world, mine);
     State s;
     for (size_t k = 0; k + 9 <= all.size(); k += 9)
         s.atoms[static_cast<int>(all[k])] = std::vector<double>(all.begin() + k + 1, all.begin() + k + 9);

@@ -39,25 +39,6 @@ using namespace host_test;
 
 namespace {
 
-// Rows of numbers of every rank, gathered to rank 0 (each row `width` long).
-std::vector<double> gather_rows(MPI_Comm world, const std::vector<double> &mine)
-{
-    int nprocs, me;
-    MPI_Comm_size(world, &nprocs);
-    MPI_Comm_rank(world, &me);
-    int n = static_cast<int>(mine.size());
-    std::vector<int> counts(nprocs), offsets(nprocs, 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-    int total = 0;
-    for (int p = 0; p < nprocs; p++) {
-        offsets[p] = total;
-        total += counts[p];
-    }
-    std::vector<double> all(me == 0 ? total : 0);
-    MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, world);
-    return all;
-}
-
 // Every egg: id -> type, x, y, theta (rank 0).
 std::map<int, std::vector<double>> eggs(Instance &in)
 {
