@@ -7,6 +7,9 @@
 #                  the true depth, and the speed-accuracy trade against the alternatives
 #                  (tables, build/*.csv and build/*.svg)
 #   make host-bench  the LIGGGHTS host's scaling (1e4, 1e5 eggs; 1, 2 ranks; both contacts)
+#   make study     the packing and biaxial study across K in the LIGGGHTS host (circles,
+#                  K = 0, 0.3, 0.6, 0.9 at a/b = 1.5; 3000 eggs each on 2 ranks): table and
+#                  charts in build/study (QUICK=1: 300 eggs to 5% strain, as CI runs it)
 #   make energy    the energy checks DEM codes are verified by: binary collisions
 #                  (GP and the depth, e = 1 and 0.5, two time steps) and the
 #                  elastic gas in the LIGGGHTS host, by shape set (tables)
@@ -80,7 +83,7 @@ FORTRAN_LIBRARIES := $(FORTRAN_STATIC) $(FORTRAN_SHARED)
 FORTRAN_EXAMPLES := $(BUILD)/examples/settle
 endif
 
-.PHONY: all lib examples host demo host-demo host-bench energy test bench install clean deps sanitize fuzz
+.PHONY: all lib examples host demo host-demo host-bench energy study test bench install clean deps sanitize fuzz
 .DELETE_ON_ERROR:
 
 all: lib
@@ -171,6 +174,11 @@ host-bench: deps
 	sh liggghts/host-bench $(CMAKE_BUILD)
 
 # binary collisions (bench/collisions.cpp) and the elastic gas (bench/gas-energy)
+study: deps
+	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(CMAKE_BUILD) -j 2 --target liggghts-egg egg-svg
+	scripts/study $(if $(QUICK),--quick) --build $(CMAKE_BUILD) --out $(BUILD)/study
+
 energy: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(CMAKE_BUILD) -j 2 --target egg_collisions liggghts-egg

@@ -1,5 +1,7 @@
 // The egg styles of the LIGGGHTS host: pair_style egg (contacts between
-// eggs), fix nve/egg (the integrator), fix wall/egg (flat walls) and the
+// eggs), fix nve/egg (the integrator), fix wall/egg (lines and segments,
+// fixed, moving or servo-held), fix insert/egg (insertion in 2-D), the
+// contact computes (contact/egg/local, contact/egg/atom, fabric/egg) and the
 // internal fix egg/history (tangential springs that travel with the atoms).
 // The contact force itself is force_law.hpp, free of LIGGGHTS.
 #ifndef EGG_STYLES_HPP

@@ -7,6 +7,7 @@
 // their atom IDs included, are the same on any number of ranks; each rank
 // then creates those in its own sub-domain.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <string>

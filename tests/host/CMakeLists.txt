@@ -34,6 +34,9 @@ foreach(_ranks 1 2)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart.sh $<TARGET_FILE:liggghts-egg> ${PROJECT_SOURCE_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/restart_${_ranks} ${_ranks})
 endforeach()
+# the study across K, quick: every run, the table and the charts
+add_test(NAME host_study_quick
+         COMMAND sh -c "${PROJECT_SOURCE_DIR}/scripts/study --quick --build ${PROJECT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/study && for f in study.md stress_ratio.svg volumetric.svg rose.svg chains.svg; do test -s ${CMAKE_CURRENT_BINARY_DIR}/study/$f || { echo missing $f; exit 1; }; done")
 # an elastic gas keeps its energy with the default contact
 add_test(NAME host_energy
          COMMAND sh ${PROJECT_SOURCE_DIR}/bench/gas-energy $<TARGET_FILE:liggghts-egg> ${CMAKE_CURRENT_BINARY_DIR}/energy test)

@@ -91,5 +91,32 @@ set atom 1 vx -100
 timestep 1e-5" > behind_wall.in
 case_ behind_wall "egg 1 (atom ID) has its mass centre behind the wall xplane LO = 0"
 
+# the experiment tools' settings
+scene "dimension 2" "$good_pair" "$good_shapes
+fix w all wall/egg line 0 0 0 0" > line_without_normal.in
+case_ line_without_normal "a line's normal NX NY must not be zero"
+scene "dimension 2" "$good_pair" "$good_shapes
+fix w all wall/egg segment 0.001 0.001 0.001 0.001" > segment_without_length.in
+case_ segment_without_length "a segment's two ends must differ"
+scene "dimension 2" "$good_pair" "$good_shapes
+fix w all wall/egg line 0 0 0 1 servo target_val 100 vel_max 0.1" > servo_line_without_length.in
+case_ servo_line_without_length "a servo line needs its length"
+scene "dimension 2" "$good_pair" "$good_shapes
+fix w all wall/egg xplane 0 0.01 servo target_val 100 vel_max 0.1 length 0.01" > servo_two_walls.in
+case_ servo_two_walls "servo controls one wall"
+scene "dimension 2" "$good_pair" "$good_shapes
+fix w all wall/egg line 0 0 0 1 vel 0 v_nothing" > vel_unknown_variable.in
+case_ vel_unknown_variable "v_nothing is not an equal-style variable"
+scene "dimension 2" "$good_pair" "$good_shapes
+fix i all insert/egg seed 1 region nowhere number 3 types 1 density 2500" > insert_no_region.in
+case_ insert_no_region "no region nowhere"
+scene "dimension 2" "$good_pair" "$good_shapes
+region r block 0 0.01 0 0.01 -0.001 0.001 units box
+fix i all insert/egg seed 1 region r number 3 types 1 2 fractions 0.5 0.6 density 2500" > insert_fractions.in
+case_ insert_fractions "the fractions must add up to 1"
+scene "dimension 2" "$good_pair" "$good_shapes
+compute f all fabric/egg area -1" > fabric_negative_area.in
+case_ fabric_negative_area "area must be a positive number, not '-1'"
+
 [ $failures -eq 0 ] || { echo "$failures case(s) failed"; exit 1; }
 echo "all cases refused as they should be"
