@@ -6,7 +6,9 @@
 // between the two mass centres of each egg-egg contact, its width in
 // proportion to the force.
 //
-//   egg-svg [--chains CONTACTS] DUMP OUT.svg a1 b1 K1 [a2 b2 K2 ...]     (one shape per type)
+//   egg-svg [--chains CONTACTS [--chains-only]] DUMP OUT.svg a1 b1 K1 [a2 b2 K2 ...]     (one shape per type)
+//
+// --chains-only leaves the eggs out (a picture a tenth the size).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -99,13 +101,19 @@ bool read_last_chains(const char *path, std::vector<Chain> &chains)
 int main(int argc, char **argv)
 {
     const char *chains_path = nullptr;
+    bool eggs_too = true;
     if (argc > 2 && std::string(argv[1]) == "--chains") {
         chains_path = argv[2];
         argc -= 2;
         argv += 2;
+        if (argc > 1 && std::string(argv[1]) == "--chains-only") {
+            eggs_too = false;
+            argc -= 1;
+            argv += 1;
+        }
     }
     if (argc < 6 || (argc - 3) % 3 != 0) {
-        std::fprintf(stderr, "usage: egg-svg [--chains CONTACTS] DUMP OUT.svg a1 b1 K1 [a2 b2 K2 ...]  (one shape per atom type)\n");
+        std::fprintf(stderr, "usage: egg-svg [--chains CONTACTS [--chains-only]] DUMP OUT.svg a1 b1 K1 [a2 b2 K2 ...]  (one shape per atom type)\n");
         return 2;
     }
     std::vector<egg_shape> shapes;
@@ -142,6 +150,7 @@ int main(int argc, char **argv)
                  w * scale, h * scale);
     int skipped = 0;
     for (const Atom &a : frame.atoms) {
+        if (!eggs_too) break;
         if (a.type < 1 || a.type > static_cast<int>(shapes.size())) {
             skipped++;
             continue;
@@ -183,7 +192,7 @@ int main(int argc, char **argv)
     }
     std::fprintf(out, "</svg>\n");
     std::fclose(out);
-    std::printf("egg-svg: %zu eggs drawn in %s", frame.atoms.size() - skipped, argv[2]);
+    std::printf("egg-svg: %zu eggs drawn in %s", eggs_too ? frame.atoms.size() - skipped : 0, argv[2]);
     if (chains_path) std::printf(", %zu force chains (width: normal force)", chains.size());
     if (skipped) std::printf(" (%d of a type without a shape left out)", skipped);
     std::printf("\n");
