@@ -1,6 +1,6 @@
 /* libFuzzer harness: arbitrary bytes as the doubles and ints of every public
- * call (poses, walls and options as given: NaN, Inf, denormals, huge values,
- * NULL options all reachable).  The shapes are mapped into the range (README,
+ * call (poses, walls, points, segments and options as given: NaN, Inf,
+ * denormals, huge values, NULL options all reachable).  The shapes are mapped into the range (README,
  * "The range": sizes 1e-50 to 1e50, a/b to EGG_MAX_ASPECT, K to EGG_MAX_K),
  * so that the search is spent on inputs a scene can have; with flag bit 4
  * they are taken as given instead, and must be refused exactly when outside
@@ -154,6 +154,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         }
     }
     st = egg_wall_query(&s1, &q1, in.wall, in.wall + 2, o, &c);
+    check_contact(st, &c);
+    /* the wall's numbers as a point and as a segment's two ends; a point
+       inside the egg is a contact, one outside its bounding circle is not */
+    st = egg_point_query(&s1, &q1, in.wall, o, &c);
+    check_contact(st, &c);
+    if (st != EGG_EINVAL && c.touching && hypot(in.wall[0] - q1.x, in.wall[1] - q1.y) > s1.rcheck) abort();
+    st = egg_segment_query(&s1, &q1, in.wall, in.wall + 2, o, &c);
     check_contact(st, &c);
     if (egg_strerror(st) == NULL || egg_strerror((int)in.max_iter) == NULL) abort();
     return 0;

@@ -289,6 +289,8 @@ public:
     void init() override;
     void pre_exchange() override;
     double compute_scalar() override;  // f_ID: the eggs inserted so far
+    void write_restart(FILE *fp) override;
+    void restart(char *buf) override;
 
 private:
     void insert();

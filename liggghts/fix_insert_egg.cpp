@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -151,6 +152,7 @@ FixInsertEgg::FixInsertEgg(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, a
     random_.seed(seed_);
     force_reneighbor = 1;
     next_reneighbor = update->ntimestep + 1;
+    restart_global = 1;  // the random stream and the schedule: a restarted run inserts as the whole one
     scalar_flag = 1;  // f_ID: eggs inserted so far
     global_freq = 1;
     extscalar = 0;
@@ -298,5 +300,30 @@ void FixInsertEgg::create(int type, tagint tag, const egg_pose &q, const egg_sha
 }
 
 double FixInsertEgg::compute_scalar() { return static_cast<double>(inserted_); }
+
+// The restart file: the eggs inserted, the next insertion's step and the
+// random stream's state (as the standard library writes it, in text), so
+// that the same fix given again after read_restart neither inserts twice
+// nor draws other eggs.
+void FixInsertEgg::write_restart(FILE *fp)
+{
+    if (comm->me != 0) return;
+    std::ostringstream state;
+    state << static_cast<long long>(inserted_) << ' ' << static_cast<long long>(next_reneighbor) << ' ' << random_;
+    const std::string text = state.str();
+    const int size = static_cast<int>(text.size()) + 1;
+    std::fwrite(&size, sizeof(int), 1, fp);
+    std::fwrite(text.c_str(), 1, size, fp);
+}
+
+void FixInsertEgg::restart(char *buf)
+{
+    std::istringstream state(buf);
+    long long inserted = 0, next = 0;
+    state >> inserted >> next >> random_;
+    if (!state) error->all(FLERR, "fix insert/egg: the restart file's state of this fix is unreadable");
+    inserted_ = inserted;
+    next_reneighbor = next;
+}
 
 }  // namespace egg_host
