@@ -110,6 +110,11 @@ static const struct { const char *name; double a, b, K; } shapes[] = {
     {"ellipse a/b=2", 1.41421356, 0.70710678, 0.0},
     {"egg a/b=2 K=0.6", 1.41421356, 0.70710678, 0.6},
     {"egg a/b=3 K=0.9", 1.73205081, 0.57735027, 0.9},
+    /* the shapes of issue 24's goals: near full asymmetry, and elongated */
+    {"egg a/b=2 K=0.95", 1.41421356, 0.70710678, 0.95},
+    {"egg a/b=2 K=0.99", 1.41421356, 0.70710678, 0.99},
+    {"egg a/b=4 K=0.6", 2.0, 0.5, 0.6},
+    {"ellipse a/b=4", 2.0, 0.5, 0.0},
 };
 
 /* The calls that --count makes, each behind a function of its own (external,
