@@ -11,6 +11,11 @@ add_executable(egg_verdicts verdicts.c)
 target_include_directories(egg_verdicts PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(egg_verdicts PRIVATE eggcontact_static m)
 
+# A DEM-realistic scene from a LIGGGHTS dump (make study's samples): the
+# batch's cost at about 1% overlaps (bench/count-instructions --dump).
+add_executable(egg_dump_scene dump_scene.c)
+target_link_libraries(egg_dump_scene PRIVATE eggcontact_static m)
+
 # Binary collisions with the host's force law (liggghts/force_law.hpp, which
 # needs no LIGGGHTS): energy after / before, GP against the depth.
 # (collide.cpp: one collision, for this tool and the energy column of egg_tradeoff)
