@@ -11,6 +11,11 @@ add_executable(egg_verdicts verdicts.c)
 target_include_directories(egg_verdicts PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(egg_verdicts PRIVATE eggcontact_static m)
 
+# Mixed high-K pairs against the reference (--check) and for instruction counts.
+add_executable(egg_mixed_high_k mixed_high_k.c)
+target_include_directories(egg_mixed_high_k PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(egg_mixed_high_k PRIVATE eggcontact_static egg_reference m)
+
 # A DEM-realistic scene from a LIGGGHTS dump (make study's samples): the
 # batch's cost at about 1% overlaps (bench/count-instructions --dump).
 add_executable(egg_dump_scene dump_scene.c)

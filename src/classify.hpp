@@ -67,6 +67,16 @@ inline int start_samples(const egg_shape &A, const egg_shape &B) {
     return either_high_k(A, B) && n < kHighKSamples ? kHighKSamples : n;
 }
 
+// The sampled starts of the GP search along A's boundary (B's potential),
+// of the pair's `pair_samples`: an elongated pair's in both searches; a
+// high-K pair's only along a high-K boundary, whose flat blunt face (about
+// 2 sqrt(2 (1 - K)) of t) an even grid of the cheap starts' can step over.
+// Along the other egg's boundary the cheap starts find the valley behind
+// the blunt face (tests and the verdict sweep unchanged; CHANGELOG 1.0.0).
+inline int search_samples(const egg_shape &A, const egg_shape &B, int pair_samples) {
+    return is_high_k(A) || max2(A.aspect, B.aspect) > kElongatedAspect ? pair_samples : 0;
+}
+
 // How near a point of sh's frame is to the egg, for the test of deep pairs:
 // the potential, but with the factor 1 + kx held at its least value on the
 // egg, 1 - K, behind the blunt end, so that it grows with |y| there instead
