@@ -371,7 +371,7 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
     // (The searches work in the other egg's scaled frame; their points come
     // back in its plain frame.)
     auto search = [&](const egg_shape &A, const egg_shape &B, const auto &along, const SearchRequest &q) {
-        const Samples smp{q.sampling == Sampling::kPair ? search_samples(A, B, samples) : 0,
+        const Samples smp{q.sampling == Sampling::kPair && samples > 0 ? search_samples(A, B, samples) : 0,
                           q.sampling == Sampling::kDense ? 0.05 : q.sampling == Sampling::kDeep ? 0.25 : 0.0};
         // (two call sites, each inlined into the hot clone: one call taking
         // either pair of starts costs light overlaps more)
