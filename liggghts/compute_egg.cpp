@@ -42,8 +42,6 @@ std::vector<ContactRow> contact_rows(LAMMPS *lmp, int groupbit)
         ContactRow r;
         r.i = tag[p.i];
         r.j = tag[p.j];
-        r.local_i = p.i;
-        r.local_j = p.j;
         std::memcpy(r.point, c.point, sizeof r.point);
         std::memcpy(r.normal, c.normal, sizeof r.normal);
         r.overlap = c.overlap;
@@ -63,8 +61,6 @@ std::vector<ContactRow> contact_rows(LAMMPS *lmp, int groupbit)
             ContactRow r;
             r.i = tag[w.i];
             r.j = 0;
-            r.local_i = w.i;
-            r.local_j = -1;
             std::memcpy(r.point, w.contact.point, sizeof r.point);
             std::memcpy(r.normal, w.contact.normal, sizeof r.normal);
             r.overlap = w.contact.overlap;

@@ -80,6 +80,7 @@ public:
 
 private:
     void allocate();
+    void set_shape(int lo, int hi, const egg_shape &s);  // the shape of types lo..hi
     void contacts();
     void find_theta();
 
@@ -117,6 +118,10 @@ enum class NumberRange { kFinite, kNonNegative, kPositive };
 // number in `range`, else an error on every rank (they all read the same
 // input) naming `what` (the style and its argument) and the text.
 double parse_number(LAMMPS_NS::Error *error, const std::string &what, const char *text, NumberRange range);
+
+// The nth fix's record of atom i in LAMMPS' per-atom restart data (past the
+// count of doubles each record leads with), for unpack_restart.
+double *restart_record(LAMMPS_NS::LAMMPS *lmp, int i, int nth);
 
 // Finds pair_style egg (the shapes and the force law) or stops with an error
 // naming the caller.
@@ -254,6 +259,7 @@ private:
     void behind(int i, const Wall &w) const;
     void normal_of(const Wall &w, double n[2]) const;  // the servo's axis: a line's normal, a segment's left
     double length();  // for the stress: `length`, or a single segment's own
+    double normal_force() const;  // of the eggs on the first wall, compressive positive (force_all_)
     void reduce_force();  // force_all_ from every rank's force_mine_, once per force
     void servo_velocity();
 
@@ -316,7 +322,6 @@ private:
 // -(1/A) sum l f.
 struct ContactRow {
     tagint i, j;
-    int local_i, local_j;  // local indices (-1: a wall)
     double point[2], normal[2], overlap, fn, ft, f[2], l[2];
 };
 

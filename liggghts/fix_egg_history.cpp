@@ -95,13 +95,7 @@ int FixEggHistory::pack_restart(int i, double *buf)
     return n + 1;
 }
 
-void FixEggHistory::unpack_restart(int nlocal, int nth)
-{
-    double **extra = atom->extra;
-    int m = 0;
-    for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-    unpack_exchange(nlocal, &extra[nlocal][m + 1]);
-}
+void FixEggHistory::unpack_restart(int nlocal, int nth) { unpack_exchange(nlocal, restart_record(lmp, nlocal, nth)); }
 
 int FixEggHistory::size_restart(int i) { return 2 + kPerSpring * count_[i]; }
 

@@ -282,6 +282,13 @@ void FixWallEgg::normal_of(const Wall &w, double n[2]) const
     n[1] = dx / len;
 }
 
+double FixWallEgg::normal_force() const
+{
+    double n[2];
+    normal_of(walls_[0], n);
+    return -(force_all_[0] * n[0] + force_all_[1] * n[1]);
+}
+
 double FixWallEgg::length()
 {
     if (has_length_) return length_.value(lmp);
@@ -371,7 +378,7 @@ void FixWallEgg::servo_velocity()
     reduce_force();
     double n[2];
     normal_of(walls_[0], n);
-    const double force = -(force_all_[0] * n[0] + force_all_[1] * n[1]);  // compressive positive
+    const double force = normal_force();
     const double target = servo_.target.value(lmp) * length();
     if (!(target > 0.0)) stop_one(lmp, FLERR, "fix wall/egg: servo target_val times the length must be positive");
     const double dt = update->dt;
@@ -427,10 +434,10 @@ double FixWallEgg::compute_vector(int k)
     switch (k) {
     case 0: return force_all_[0];
     case 1: return force_all_[1];
-    case 2: return -(force_all_[0] * n[0] + force_all_[1] * n[1]);
+    case 2: return normal_force();
     case 3: {
         const double len = length();
-        return len > 0.0 ? -(force_all_[0] * n[0] + force_all_[1] * n[1]) / len : 0.0;
+        return len > 0.0 ? normal_force() / len : 0.0;
     }
     case 4: return walls_[0].p[0] + shift_[0];
     case 5: return walls_[0].p[1] + shift_[1];
@@ -497,11 +504,8 @@ int FixWallEgg::pack_restart(int i, double *buf)
 
 void FixWallEgg::unpack_restart(int nlocal, int nth)
 {
-    double **extra = atom->extra;
-    int m = 0;
-    for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-    m++;
-    for (int k = 0; k < 2 * kMaxWalls; k++) shear_[nlocal][k] = extra[nlocal][m++];
+    const double *record = restart_record(lmp, nlocal, nth);
+    for (int k = 0; k < 2 * kMaxWalls; k++) shear_[nlocal][k] = record[k];
 }
 
 }  // namespace egg_host

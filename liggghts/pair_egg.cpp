@@ -183,9 +183,14 @@ void PairEgg::coeff(int narg, char **arg)
                                 ", K = " + arg[4] + ": " + why;
         error->all(FLERR, msg.c_str());
     }
+    set_shape(ilo, ihi, s);
+}
+
+void PairEgg::set_shape(int lo, int hi, const egg_shape &s)
+{
     egg_metrics m;
     egg_shape_metrics(&s, &m);
-    for (int i = ilo; i <= ihi; i++) {
+    for (int i = lo; i <= hi; i++) {
         shapes_[i - 1] = s;
         metrics_[i - 1] = m;
         has_shape_[i] = true;
@@ -429,10 +434,10 @@ void PairEgg::read_restart(FILE *fp, const int major, const int minor)
         MPI_Bcast(&has, 1, MPI_INT, 0, world);
         MPI_Bcast(abk, 3, MPI_DOUBLE, 0, world);
         if (!has) continue;
-        if (egg_shape_init(&shapes_[t - 1], abk[0], abk[1], abk[2]) != EGG_OK)
+        egg_shape s;
+        if (egg_shape_init(&s, abk[0], abk[1], abk[2]) != EGG_OK)
             error->all(FLERR, "pair_style egg: the restart file holds a shape egg_shape_init refuses");
-        egg_shape_metrics(&shapes_[t - 1], &metrics_[t - 1]);
-        has_shape_[t] = true;
+        set_shape(t, t, s);
     }
 }
 
@@ -447,6 +452,13 @@ void stop_one(LAMMPS *lmp, const char *file, int line, const std::string &msg)
         }
     MPI_Abort(lmp->world, 1);
     std::abort();  // (MPI_Abort does not return)
+}
+
+double *restart_record(LAMMPS *lmp, int i, int nth)
+{
+    double *record = lmp->atom->extra[i];
+    for (int k = 0; k < nth; k++) record += static_cast<int>(record[0]);
+    return record + 1;
 }
 
 PairEgg *find_pair_egg(LAMMPS *lmp, const char *caller)

@@ -97,12 +97,6 @@ Minimum nearest_newton(const egg_shape &s, double px, double py, const Settings 
     return best;
 }
 
-EGG_COLD int unformable(egg_contact *out) {
-    *out = egg_contact{};
-    out->status = EGG_EINVAL;
-    return EGG_EINVAL;
-}
-
 bool finite_points(const egg_contact &c) {
     return std::isfinite(c.p1[0]) && std::isfinite(c.p1[1]) && std::isfinite(c.point[0]) &&
            std::isfinite(c.point[1]);

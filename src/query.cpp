@@ -646,12 +646,6 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 
 namespace {
 
-EGG_COLD int wall_unformable(egg_contact *out) {
-    *out = egg_contact{};
-    out->status = EGG_EINVAL;
-    return EGG_EINVAL;
-}
-
 // (the height's minimum: below 0, the overlap)
 Verdict wall_verdict(const Minimum &m) { return Verdict{m.g < 0.0, m.g < 0.0 ? -m.g : 0.0}; }
 
@@ -677,7 +671,7 @@ EGG_HOT_CLONES int wall_impl(const egg_shape &s, const egg_pose &q, const double
     // answer can be formed (EGG_EINVAL), rather than an Inf one
     const double dx = q.x - origin[0], dy = q.y - origin[1];
     const double height = nx * dx + ny * dy;  // of the mass centre
-    if (!std::isfinite(height)) return wall_unformable(out);
+    if (!std::isfinite(height)) return unformable(out);
     if (height > s.rcheck) return EGG_OK;  // clear of the wall
     double c, sn;
     sincos_angle(q.theta, &c, &sn);
@@ -715,7 +709,7 @@ EGG_HOT_CLONES int wall_impl(const egg_shape &s, const egg_pose &q, const double
     // a pose within reach of the largest doubles: its points may overflow
     if (!(std::isfinite(out->p1[0]) && std::isfinite(out->p1[1]) && std::isfinite(out->p2[0]) &&
           std::isfinite(out->p2[1]) && std::isfinite(out->point[0]) && std::isfinite(out->point[1])))
-        return wall_unformable(out);
+        return unformable(out);
     return status;
 }
 

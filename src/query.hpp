@@ -85,6 +85,15 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                       const Settings &set, egg_contact *out, bool *circles_apart = nullptr);
 
+// A wall, point or segment so far from the egg that their coordinates'
+// differences (or the contact's points) overflow: no answer can be formed
+// (EGG_EINVAL, out zeroed), rather than an Inf one.
+EGG_COLD inline int unformable(egg_contact *out) {
+    *out = egg_contact{};
+    out->status = EGG_EINVAL;
+    return EGG_EINVAL;
+}
+
 // origin and normal finite, normal non-zero (normalised here).
 int wall_query(const egg_shape &s, const egg_pose &q, const double origin[2], const double normal[2],
                const Settings &set, egg_contact *out);

@@ -15,9 +15,7 @@
 //                        the force law, by hand
 //
 // Exit status 0 when every check holds; each prints what it measured.
-#include <fcntl.h>
 #include <mpi.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -226,8 +224,7 @@ void ranks()
         failures++;
         return;
     }
-    MPI_Comm solo;
-    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+    MPI_Comm solo = rank0_alone();
     Instance two(MPI_COMM_WORLD);
     Instance *one = me == 0 ? new Instance(solo) : nullptr;
     two.run(settle_scene());
@@ -477,8 +474,7 @@ void crowd()
     int me, nprocs;
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-    MPI_Comm solo;
-    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+    MPI_Comm solo = rank0_alone();
     {
         Instance all(MPI_COMM_WORLD);
         all.run(crowd_scene());
@@ -496,16 +492,10 @@ void crowd()
 
 int main(int argc, char **argv)
 {
-    MPI_Init(&argc, &argv);
+    start_checks(&argc, &argv);
     int me;
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     const std::string what = argc > 1 ? argv[1] : "";
-    // a second LIGGGHTS instance in one process prints pages of warnings of
-    // duplicate entries in LIGGGHTS' style tables to stderr (the tables are
-    // filled twice; harmless); every check here makes two, and reports on stdout
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 2);
-    close(null);
     if (what == "circles") circles();
     else if (what == "circles-run") circles_run();
     else if (what == "ranks") ranks();
@@ -518,8 +508,5 @@ int main(int argc, char **argv)
         if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library|crowd\n");
         failures = 1;
     }
-    int all = 0;
-    MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-    MPI_Finalize();
-    return all == 0 ? 0 : 1;
+    return finish_checks(failures);
 }

@@ -3,7 +3,9 @@
 #ifndef EGG_TEST_HOST_INSTANCE_HPP
 #define EGG_TEST_HOST_INSTANCE_HPP
 
+#include <fcntl.h>
 #include <mpi.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <map>
@@ -19,6 +21,37 @@ namespace host_test {
 
 using LAMMPS_NS::LAMMPS;
 using LAMMPS_NS::Atom;
+
+// A check's program: MPI started and stderr silenced (a second LIGGGHTS
+// instance in one process prints pages of warnings of duplicate entries in
+// LIGGGHTS' style tables there, harmless; the checks report on stdout) ...
+inline void start_checks(int *argc, char ***argv)
+{
+    MPI_Init(argc, argv);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 2);
+    close(null);
+}
+
+// ... and its exit status: 0 when no rank's check failed.
+inline int finish_checks(int failures)
+{
+    int all = 0;
+    MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return all == 0 ? 0 : 1;
+}
+
+// A communicator of rank 0 alone (MPI_COMM_NULL on the other ranks), for
+// the one-rank twin of a run on all of them.
+inline MPI_Comm rank0_alone()
+{
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    MPI_Comm solo;
+    MPI_Comm_split(MPI_COMM_WORLD, me == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+    return solo;
+}
 
 // The checks' failures, counted; each check prints what it measured.
 inline int failures = 0;

@@ -14,9 +14,7 @@
 //                       walls' within 2% (the average stress theorem)
 //
 // Exit status 0 when every check holds; each prints what it measured.
-#include <fcntl.h>
 #include <mpi.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -87,8 +85,7 @@ const char *insert_scene =
 
 void insert()
 {
-    MPI_Comm solo;
-    MPI_Comm_split(MPI_COMM_WORLD, rank() == 0 ? 0 : MPI_UNDEFINED, 0, &solo);
+    MPI_Comm solo = rank0_alone();
     Instance two(MPI_COMM_WORLD);
     two.run(insert_scene);
     const auto e2 = eggs(two);
@@ -395,13 +392,8 @@ void walls()
 
 int main(int argc, char **argv)
 {
-    MPI_Init(&argc, &argv);
+    start_checks(&argc, &argv);
     const std::string what = argc > 1 ? argv[1] : "";
-    // a second LIGGGHTS instance in one process prints warnings of duplicate
-    // style-table entries to stderr (harmless); the checks report on stdout
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 2);
-    close(null);
     if (what == "insert") insert();
     else if (what == "contacts") contacts();
     else if (what == "walls") walls();
@@ -409,8 +401,5 @@ int main(int argc, char **argv)
         if (rank() == 0) std::fprintf(stdout, "usage: lab_check insert|contacts|walls\n");
         failures = 1;
     }
-    int all = 0;
-    MPI_Allreduce(&failures, &all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
-    MPI_Finalize();
-    return all == 0 ? 0 : 1;
+    return finish_checks(failures);
 }
