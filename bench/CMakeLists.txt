@@ -58,3 +58,9 @@ if(BUILD_TESTING)
   add_test(NAME tradeoff_quick COMMAND egg_tradeoff --quick --csv tradeoff_quick.csv --svg tradeoff_quick.svg)
 endif()
 
+
+# Accuracy of a shape space against the long-double reference (egg_accuracy):
+# a change of the searches measured beside its instruction counts.
+add_executable(egg_accuracy accuracy.c)
+target_include_directories(egg_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(egg_accuracy PRIVATE eggcontact_static egg_reference m)

@@ -24,11 +24,16 @@ enum class Level {
 constexpr double kElongatedAspect = 3.0;
 // (sampled starts grow with the aspect ratio up to this one, then stay)
 constexpr double kMostSampledAspect = 64.0;
-// Beyond this K the blunt end is nearly flat: the potential is nearly flat
-// behind it (GP), its normals bunch at the face's corners (depth), and a
-// uniform grid in the boundary parameter can step over the face.
+// Sampled starts per unit of the larger aspect ratio: 2 keep the verdict
+// sweep's 3e6 pairs without a disagreement, 1 does not (issue 24).
+constexpr int kSamplesPerAspect = 2;
+// Beyond this K the blunt end is nearly flat: its normals bunch at the
+// face's corners (the depth) and a uniform grid in the boundary parameter
+// can step over the face (the GP second look samples it densely).  The GP
+// searches need no sampled starts for it: their one trap there, a stop on
+// the other egg's ghost line just short of a valley, is searched past
+// (query.cpp, search_best).
 constexpr double kHighK = 0.9;
-constexpr int kHighKSamples = 32;  // the GP searches' sampled starts at high K, at least
 // The first GP search runs along egg 1's boundary.  Along a larger egg
 // elongated beyond kMissAspect (but not beyond kElongatedAspect: those are
 // sampled), a smaller egg's overlap covers a narrow range of the boundary
@@ -59,22 +64,11 @@ inline bool both_circles(const egg_shape &s1, const egg_shape &s2) {
     return s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
 }
 
-// Sampled starts of each GP search: for elongated pairs 8 per unit of the
-// larger aspect ratio, for high K at least kHighKSamples; 0 for the rest.
+// Sampled starts of each GP search: for elongated pairs kSamplesPerAspect
+// per unit of the larger aspect ratio; 0 for the rest.
 inline int start_samples(const egg_shape &A, const egg_shape &B) {
     const double r = min2(max2(A.aspect, B.aspect), kMostSampledAspect);
-    const int n = r <= kElongatedAspect ? 0 : 8 * static_cast<int>(std::ceil(r));
-    return either_high_k(A, B) && n < kHighKSamples ? kHighKSamples : n;
-}
-
-// The sampled starts of the GP search along A's boundary (B's potential),
-// of the pair's `pair_samples`: an elongated pair's in both searches; a
-// high-K pair's only along a high-K boundary, whose flat blunt face (about
-// 2 sqrt(2 (1 - K)) of t) an even grid of the cheap starts' can step over.
-// Along the other egg's boundary the cheap starts find the valley behind
-// the blunt face (tests and the verdict sweep unchanged; CHANGELOG 1.0.0).
-inline int search_samples(const egg_shape &A, const egg_shape &B, int pair_samples) {
-    return is_high_k(A) || max2(A.aspect, B.aspect) > kElongatedAspect ? pair_samples : 0;
+    return r <= kElongatedAspect ? 0 : kSamplesPerAspect * static_cast<int>(std::ceil(r));
 }
 
 // How near a point of sh's frame is to the egg, for the test of deep pairs:
@@ -124,7 +118,7 @@ inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T
 struct PairKind {
     bool circles;      // both circles: closed forms
     bool high_k;       // either egg's K above kHighK
-    int samples;       // sampled starts of each GP search (elongated or high K), else 0
+    int samples;       // sampled starts of each GP search (elongated), else 0
     bool hard() const { return samples != 0; }
 };
 
@@ -138,10 +132,12 @@ inline PairKind classify_shapes(const egg_shape &s1, const egg_shape &s2) {
 }
 
 // A near miss of the first GP search is confirmed by the second: for hard
-// pairs, and where the first runs along a larger elongated egg
-// (kMissAspect).  (Asked only of near misses: a function, not a field.)
+// pairs, for high-K pairs (two flat faces meeting: the overlap can sit in a
+// valley at one face's corner that the first search's starts miss), and
+// where the first runs along a larger elongated egg (kMissAspect).  (Asked
+// only of near misses: a function, not a field.)
 inline bool confirms_miss(const PairKind &k, const egg_shape &s1, const egg_shape &s2) {
-    return k.hard() || (s1.aspect > kMissAspect && s2.rbound < s1.rbound);
+    return k.hard() || k.high_k || (s1.aspect > kMissAspect && s2.rbound < s1.rbound);
 }
 
 // What the particular-point searches start from: each mass centre's

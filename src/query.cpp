@@ -178,11 +178,11 @@ struct Start {
     double c, s;
 };
 
-// A valley of a dense search at egg B's ghost line, where the searches stop
-// early to try other starts, searched to its bottom: a minimum just off the
-// line, or the clamped potential's kink on it (where Newton cannot converge:
-// there the point where A's boundary crosses the line, 1 + K_B xi = 0, by
-// Newton on xi).
+// A valley at egg B's ghost line, where the searches stop early to try
+// other starts, searched to its bottom: a minimum just off the line, or the
+// clamped potential's kink on it (where Newton cannot converge: there the
+// point where A's boundary crosses the line, 1 + K_B xi = 0, by Newton on
+// xi).  Out of line: rare, and kept out of the hot path's registers.
 template <class Obj>
 Minimum ghost_bottom(const Obj &along, Minimum m, const Settings &set, Goal goal) {
     if (!along.suspicious(m)) return m;
@@ -309,14 +309,23 @@ void gather_starts(StartPool<Obj> &pool, const TwoStarts &two, Samples smp, Samp
     else if (smp.even > 0) pool.add_even(smp.even);
 }
 
-// Phase 2: Newton from the best start.  A result that did not converge, or
-// stopped on a ghost line, is searched again from the best other start (the
-// second look: 32 even samples at least), and the lower minimum kept.
+// Phase 2: Newton from the best start.  A stop on the other egg's ghost
+// line is searched past it (ghost_bottom): behind a flat blunt face (K near
+// 1) the real valley can lie just beyond the clamped potential's kink, too
+// narrow in t for any grid of starts.  A result that still did not
+// converge, or stays on the line, is searched again from the best other
+// start (the second look: 32 even samples at least), and the lower minimum
+// kept.  (Inlined: out of line, the objective and the pool go to memory and
+// every search pays.)
 template <class Obj>
 Minimum search_best(StartPool<Obj> &pool, Samples smp, const Settings &set, Goal goal) {
     const Obj &obj = pool.obj;
     Minimum m = newton_minimize(obj, pool.first.e, pool.first.c, pool.first.s, set.tol, set.max_iter, goal);
     if (m.converged && !obj.suspicious(m)) return m;
+    if (m.converged) {
+        m = ghost_bottom(obj, m, set, goal);
+        if (!obj.suspicious(m)) return m;
+    }
     pool.first.e.g = -HUGE_VAL;  // used: only `second` takes new starts now
     if (smp.even < 32) pool.add_even(32);
     if (!(pool.second.e.g < HUGE_VAL)) return m;
@@ -371,7 +380,7 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
     // (The searches work in the other egg's scaled frame; their points come
     // back in its plain frame.)
     auto search = [&](const egg_shape &A, const egg_shape &B, const auto &along, const SearchRequest &q) {
-        const Samples smp{q.sampling == Sampling::kPair && samples > 0 ? search_samples(A, B, samples) : 0,
+        const Samples smp{q.sampling == Sampling::kPair ? samples : 0,
                           q.sampling == Sampling::kDense ? 0.05 : q.sampling == Sampling::kDeep ? 0.25 : 0.0};
         // (two call sites, each inlined into the hot clone: one call taking
         // either pair of starts costs light overlaps more)
