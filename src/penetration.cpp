@@ -505,12 +505,12 @@ struct MtdSearch {
     }
 };
 
-// Phase 1 (no flat face): one egg's 8 directions, that of the larger
-// curvature radius, so that the other's samples approximate its support the
-// better.  True when that settles the pair: a separating direction, or a
-// light depth (kLightDepth), after a descent from the lowest other sampled
-// valley that may hide a lower minimum and from every sample below the
-// minimum found.
+// Phase 1: one egg's 8 directions, that of the larger curvature radius, so
+// that the other's samples approximate its support the better.  True when
+// that settles the pair: a separating direction, or a light depth
+// (kLightDepth), after a descent from the lowest other sampled valley that
+// may hide a lower minimum and from every sample below the minimum found
+// (with a flat face, phase 4's descents follow).
 bool light_fan(MtdSearch &q, bool from1, Sample *start) {
     (from1 ? q.r1 : q.r2).normals();
     const Fan fan = from1 ? Fan(q.r1, q.r2, true) : Fan(q.r2, q.r1, false);
@@ -598,7 +598,10 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
     MtdSearch q(s1, s2, T, set);
     const bool from1 = q.r1.rho_max >= q.r2.rho_max;
     Sample start{};
-    if (!kind.high_k && light_fan(q, from1, &start)) return q.finish();
+    if (light_fan(q, from1, &start)) {
+        if (kind.high_k) flat_face_starts(q, start);  // a light overlap at a face's corner: its V
+        return q.finish();
+    }
     merged_valleys(q, kind.high_k, from1, &start);
     const Spent even = even_directions(q);
     flat_face_starts(q, start);
