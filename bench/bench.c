@@ -115,6 +115,7 @@ static const struct { const char *name; double a, b, K; } shapes[] = {
     {"egg a/b=2 K=0.99", 1.41421356, 0.70710678, 0.99},
     {"egg a/b=4 K=0.6", 2.0, 0.5, 0.6},
     {"ellipse a/b=4", 2.0, 0.5, 0.0},
+    {"egg a/b=10 K=0.6", 3.16227766, 0.31622777, 0.6},
 };
 
 /* The calls that --count makes, each behind a function of its own (external,
