@@ -43,22 +43,10 @@ int main(int argc, char **argv) {
         int st, ref_touching;
         double bmin, amax, ref_overlap, eo, ep = 0.0;
         long double rn[2], rp1[2], rp2[2];
-        pair_space mix = sp1;
-        /* random_pair draws both shapes from one space: draw egg 2's again */
-        random_pair(&r, i % 3, &mix, &p);
-        random_shape(&r, &sp2, &p.a2, &p.b2, &p.K2);
+        random_pair_of(&r, i % 3, &sp1, &sp2, &p);
         egg_shape_init(&s1, p.a1, p.b1, p.K1);
         egg_shape_init(&s2, p.a2, p.b2, p.K2);
-        {   /* place egg 2 again for its new shape: first contact, then delta */
-            double phi = rng_range(&r, 0.0, 6.283185307179586), ux = cos(phi), uy = sin(phi);
-            double d = contact_distance(&s1, &p.q1, &s2, p.q2, ux, uy);
-            bmin = fmin(p.b1, p.b2);
-            p.delta = i % 3 == PAIR_LIGHT      ? -bmin * pow(10.0, rng_range(&r, -6.0, -2.0))
-                      : i % 3 == PAIR_MODERATE ? -bmin * pow(10.0, rng_range(&r, -2.0, log10(0.2)))
-                                               : bmin * pow(10.0, rng_range(&r, -6.0, -1.0));
-            p.q2.x = p.q1.x + (d + p.delta) * ux;
-            p.q2.y = p.q1.y + (d + p.delta) * uy;
-        }
+        bmin = fmin(p.b1, p.b2);
         if (i % 2) {
             test_pair t = p;
             egg_shape u = s1;

@@ -24,8 +24,9 @@ enum class Level {
 constexpr double kElongatedAspect = 3.0;
 // (sampled starts grow with the aspect ratio up to this one, then stay)
 constexpr double kMostSampledAspect = 64.0;
-// Sampled starts per unit of the larger aspect ratio: 2 keep the verdict
-// sweep's 3e6 pairs without a disagreement, 1 does not (issue 24).
+// Sampled starts per unit of the larger aspect ratio: with 2 the verdict
+// sweep (bench/verdicts.c) finds no disagreement in 4e6 pairs, with 1 it
+// does (issue 24).
 constexpr int kSamplesPerAspect = 2;
 // Beyond this K the blunt end is nearly flat: its normals bunch at the
 // face's corners (the depth) and a uniform grid in the boundary parameter

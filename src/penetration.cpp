@@ -8,15 +8,16 @@
 // global minimum of s, positive exactly when the eggs overlap (the
 // separating-axis theorem; eggs are convex).  The search, from 8 boundary
 // samples of each egg spread in normal angle (Rim), in phases (newton_mtd):
-//  1. light_fan, light pairs, the common case: s at the normals of one egg's
+//  1. light_fan, every pair (light pairs, the common case, end here; with a
+//     flat face after phase 4's descents): s at the normals of one egg's
 //     samples (Fan), that egg's support point exact, the other's its best
 //     sample; from the lowest, Newton on (phi, t1, t2) together (joint_mtd;
 //     where it gives up, the nested search nested_mtd); then from the lowest
 //     other sampled valley that may hide a lower minimum, and from every
 //     sample below the minimum found;
-//  2. merged_valleys, deep pairs (beyond kLightDepth) and flat faces (high
-//     K, classify.hpp): both eggs' 16 directions, a descent from every
-//     sampled valley that may hide a lower minimum;
+//  2. merged_valleys, deep pairs (beyond kLightDepth): both eggs' 16
+//     directions, a descent from every sampled valley that may hide a lower
+//     minimum (with a flat face, high K in classify.hpp, from the lowest);
 //  3. even_directions: s and s' exactly at 32 even directions, every valley
 //     between them searched;
 //  4. flat_face_starts: from the middle of each flat face.
@@ -529,13 +530,13 @@ bool light_fan(MtdSearch &q, bool from1, Sample *start) {
     return true;
 }
 
-// Phase 2: both eggs' directions, 16 in all, merged in angular order.  With
-// a flat face, a descent from the lowest; else from every sampled valley
-// that may hide a lower minimum, the lowest first (the nearest too: it may
-// lie in another valley; not phase 1's start again).
+// Phase 2: both eggs' directions, 16 in all, merged in angular order (phase
+// 1 turned one egg's into normals: the other's now; normals() turns them in
+// place, once).  With a flat face, a descent from the lowest; else from
+// every sampled valley that may hide a lower minimum, the lowest first (the
+// nearest too: it may lie in another valley; not phase 1's start again).
 void merged_valleys(MtdSearch &q, bool flat, bool from1, Sample *start) {
-    if (flat || from1) q.r2.normals();
-    if (flat || !from1) q.r1.normals();
+    (from1 ? q.r2 : q.r1).normals();
     Sample samples[2 * kRim];
     const int best = merged_samples(q.r1, q.r2, samples);
     if (flat) {

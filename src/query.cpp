@@ -182,7 +182,7 @@ struct Start {
 // other starts, searched to its bottom: a minimum just off the line, or the
 // clamped potential's kink on it (where Newton cannot converge: there the
 // point where A's boundary crosses the line, 1 + K_B xi = 0, by Newton on
-// xi).  Out of line: rare, and kept out of the hot path's registers.
+// xi).
 template <class Obj>
 Minimum ghost_bottom(const Obj &along, Minimum m, const Settings &set, Goal goal) {
     if (!along.suspicious(m)) return m;

@@ -61,11 +61,14 @@ static inline double contact_distance(const egg_shape *s1, const egg_pose *q1, c
     return 0.5 * (lo + hi);
 }
 
-static inline void random_pair(test_rng *r, int regime, const pair_space *sp, test_pair *p) {
+/* Egg 1 from sp1, egg 2 from sp2 (the placement from sp1). */
+static inline void random_pair_of(test_rng *r, int regime, const pair_space *sp1, const pair_space *sp2,
+                                  test_pair *p) {
+    const pair_space *sp = sp1;
     egg_shape s1, s2;
     double phi = rng_range(r, 0.0, 6.283185307179586), ux = cos(phi), uy = sin(phi), d, bmin;
-    random_shape(r, sp, &p->a1, &p->b1, &p->K1);
-    random_shape(r, sp, &p->a2, &p->b2, &p->K2);
+    random_shape(r, sp1, &p->a1, &p->b1, &p->K1);
+    random_shape(r, sp2, &p->a2, &p->b2, &p->K2);
     egg_shape_init(&s1, p->a1, p->b1, p->K1);
     egg_shape_init(&s2, p->a2, p->b2, p->K2);
     p->q1.x = sp->offset * sp->scale * rng_range(r, 0.5, 1.0);
@@ -80,6 +83,10 @@ static inline void random_pair(test_rng *r, int regime, const pair_space *sp, te
     p->regime = regime;
     p->q2.x = p->q1.x + (d + p->delta) * ux;
     p->q2.y = p->q1.y + (d + p->delta) * uy;
+}
+
+static inline void random_pair(test_rng *r, int regime, const pair_space *sp, test_pair *p) {
+    random_pair_of(r, regime, sp, sp, p);
 }
 
 /* Pair k of a scene made of separate pairs: particles 2k and 2k + 1, each
