@@ -35,6 +35,16 @@ constexpr int kSamplesPerAspect = 2;
 // the other egg's ghost line just short of a valley, is searched past
 // (query.cpp, search_best).
 constexpr double kHighK = 0.9;
+// Beyond this K on both eggs, two faces flat enough that one egg's 8
+// sampled directions (with the other's 8 boundary samples, which do not
+// resolve its face's corners) can miss the valley of a light depth: the
+// depth searches from each face's own direction too.  Measured (issue 24,
+// the light fan alone against the fan and the faces' starts, 1.2e7 random
+// pairs of high K): the 137 pairs whose depth differed all had both K above
+// 0.986; 3e6 pairs with one egg's K in [0.95, 0.986] gave none.  0.97 keeps
+// a factor 2 in 1 - K, which sets the blunt end's curvature radius,
+// b^2 / (a (1 - K)).
+constexpr double kFlatFacesK = 0.97;
 // The first GP search runs along egg 1's boundary.  Along a larger egg
 // elongated beyond kMissAspect (but not beyond kElongatedAspect: those are
 // sampled), a smaller egg's overlap covers a narrow range of the boundary
@@ -119,6 +129,7 @@ inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T
 struct PairKind {
     bool circles;      // both circles: closed forms
     bool high_k;       // either egg's K above kHighK
+    bool flat_faces;   // both eggs' K above kFlatFacesK
     int samples;       // sampled starts of each GP search (elongated), else 0
     bool hard() const { return samples != 0; }
 };
@@ -128,6 +139,7 @@ inline PairKind classify_shapes(const egg_shape &s1, const egg_shape &s2) {
     k.circles = both_circles(s1, s2);
     if (k.circles) return k;  // (K = 0, a = b: nothing more to decide)
     k.high_k = either_high_k(s1, s2);
+    k.flat_faces = min2(s1.K, s2.K) > kFlatFacesK;
     k.samples = start_samples(s1, s2);
     return k;
 }

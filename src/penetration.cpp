@@ -8,8 +8,8 @@
 // global minimum of s, positive exactly when the eggs overlap (the
 // separating-axis theorem; eggs are convex).  The search, from 8 boundary
 // samples of each egg spread in normal angle (Rim), in phases (newton_mtd):
-//  1. light_fan, every pair (light pairs, the common case, end here; with a
-//     flat face after phase 4's descents): s at the normals of one egg's
+//  1. light_fan, every pair (light pairs, the common case, end here; with
+//     two flat faces after phase 4's descents): s at the normals of one egg's
 //     samples (Fan), that egg's support point exact, the other's its best
 //     sample; from the lowest, Newton on (phi, t1, t2) together (joint_mtd;
 //     where it gives up, the nested search nested_mtd); then from the lowest
@@ -103,7 +103,11 @@ struct MtdResult {
 // the nested search (two curve evaluations per step, no inner loops), but
 // less guarded: long steps are shortened, and it gives up (false) where its
 // model fails (a support condition at a minimum instead of a maximum,
-// s'' <= 0, max_iter); the caller then searches the nested way.
+// s'' <= 0, max_iter); the caller then searches the nested way.  (Going on
+// past s'' <= 0 by a longest step downhill, a modified Newton step, halves
+// the cost of the flat faces' starts, but from their deep directions it
+// can settle in a higher valley than the nested search: 2 in 4e5 pairs of
+// K > 0.999 did, issue 24.)
 bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
                double sn1, double c2, double sn2, const Settings &set, MtdResult *out) {
     const int iterations = set.max_iter < 30 ? set.max_iter : 30;
@@ -511,7 +515,7 @@ struct MtdSearch {
 // that settles the pair: a separating direction, or a light depth
 // (kLightDepth), after a descent from the lowest other sampled valley that
 // may hide a lower minimum and from every sample below the minimum found
-// (with a flat face, phase 4's descents follow).
+// (with two flat faces, kFlatFacesK, phase 4's descents follow).
 bool light_fan(MtdSearch &q, bool from1, Sample *start) {
     (from1 ? q.r1 : q.r2).normals();
     const Fan fan = from1 ? Fan(q.r1, q.r2, true) : Fan(q.r2, q.r1, false);
@@ -586,12 +590,21 @@ Spent even_directions(MtdSearch &q) {
     return Spent{sep.evaluations, sep.converged};
 }
 
-// Phase 4 (high K): the V of a flat face itself, the face's normal as the
-// direction (n from egg 1 to egg 2, in egg 2's frame) and the support point
-// at the face's middle.
-void flat_face_starts(MtdSearch &q, const Sample &start) {
-    if (is_high_k(q.s1)) q.descend(Sample{-q.T.r00, -q.T.r10, 0.0, -1.0, 0.0, start.c2, start.sn2});
-    if (is_high_k(q.s2)) q.descend(Sample{1.0, 0.0, 0.0, start.c1, start.sn1, -1.0, 0.0});
+// Phase 4 (deep high-K pairs, light ones with two flat faces): the V of a
+// flat face itself, the face's normal as the direction (n from egg 1 to egg
+// 2, in egg 2's frame), the support point at the face's middle, the other
+// egg's at its sample farthest along -n (so that the joint search starts at
+// a support's maximum, not at the point some other direction chose).
+void flat_face_starts(MtdSearch &q) {
+    if (is_high_k(q.s1)) {
+        const double nc = -q.T.r00, ns = -q.T.r10;  // egg 1's local -x
+        const int j = q.r2.lowest(nc, ns, 0);
+        q.descend(Sample{nc, ns, 0.0, -1.0, 0.0, q.r2.c[j], q.r2.s[j]});
+    }
+    if (is_high_k(q.s2)) {
+        const int k = q.r1.lowest(-1.0, 0.0, 0);
+        q.descend(Sample{1.0, 0.0, 0.0, q.r1.c[k], q.r1.s[k], -1.0, 0.0});
+    }
 }
 
 MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const PairKind &kind,
@@ -600,12 +613,12 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
     const bool from1 = q.r1.rho_max >= q.r2.rho_max;
     Sample start{};
     if (light_fan(q, from1, &start)) {
-        if (kind.high_k) flat_face_starts(q, start);  // a light overlap at a face's corner: its V
+        if (kind.flat_faces) flat_face_starts(q);  // two flat faces: their own Vs
         return q.finish();
     }
     merged_valleys(q, kind.high_k, from1, &start);
     const Spent even = even_directions(q);
-    flat_face_starts(q, start);
+    flat_face_starts(q);
     q.evaluations += even.evaluations;
     q.r.converged = q.r.converged && even.converged;
     return q.finish();
