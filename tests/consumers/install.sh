@@ -1,6 +1,8 @@
 #!/bin/sh
 # The two installs give one tree: `cmake --install` of the CMake build and
-# plain `make install` from the sources (built afresh) into two prefixes,
+# plain `make install` from the sources into two prefixes (the plain build
+# in its own directory, build/, which `make demo` fills: reused when it is
+# up to date, not built a third time),
 # the same files and links, the same text files to the byte (the CMake
 # package, the pkg-config file, the header), and every consumer builds and
 # runs against each (run.sh).
@@ -11,7 +13,7 @@ src=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cmake --install "$build" --prefix "$tmp/cmake" >/dev/null
-make -s -C "$src" -j 2 BUILD="$tmp/make-build" PREFIX="$tmp/make" install >/dev/null 2>"$tmp/make.log" || {
+make -s -C "$src" -j 2 BUILD="$src/build" PREFIX="$tmp/make" install >/dev/null 2>"$tmp/make.log" || {
   cat "$tmp/make.log"; exit 1; }
 (cd "$tmp/cmake" && find . | sort) > "$tmp/cmake.list"
 (cd "$tmp/make" && find . | sort) > "$tmp/make.list"
