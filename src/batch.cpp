@@ -67,7 +67,7 @@ void solve_depth(const Scene &sc, const egg_pair *pairs, int begin, int end, con
 }
 
 // A pair's frame and class, and its way on: settled (apart), the
-// one-at-a-time query, or the lock-step searches.  (The boxes, exact, are
+// one-at-a-time query, or the lock-step searches.  (The bounds' axes, exact, are
 // tested first on every pair: cheap next to a search, they settle a fifth
 // of a gas's near misses.)
 enum class Route { kSettled, kOneAtATime, kLockstep };
@@ -75,7 +75,7 @@ enum class Route { kSettled, kOneAtATime, kLockstep };
 Route prepare(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, const Settings &set,
               Level level, PairWork &w, bool *rejected) {
     *rejected = !pair_frame(s1, q1, s2, q2, &w.f);
-    if (*rejected || boxes_apart(s1, s2, w.f.T12)) return Route::kSettled;  // (not touching: out stays zero)
+    if (*rejected || axes_apart(s1, s2, w.f.T12)) return Route::kSettled;  // (not touching: out stays zero)
     w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);
     if (!on_common_path(w.c)) return Route::kOneAtATime;
     w.s1 = &s1;

@@ -103,15 +103,29 @@ inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
     return T.r00 > 0.0 || s1.kind == EGG_KIND_ELLIPSE;
 }
 
-// The boxes [-a, a] x [-bmax, bmax] about the two eggs' geometric centres
-// (each egg lies in its own): separated along one of their four axes, the
-// eggs are apart.  Exact, and cheap next to a search: the batch and the
-// depth query run it on every pair that passes the bounding circles; the GP
-// pair queries, mostly asked about touching pairs, do without.  Two circles
-// skip it: their circles are exact.  bmax comes from its closed form; the
-// margin, far above the rounding of T12, keeps every pair that touches to
-// within 1e-12 of the sizes.
-inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+// An upper bound on an egg's support along the unit direction (vx, vy) of
+// its frame, from its two halves: the pointed one (x >= 0, where
+// 1 + K x / a >= 1) lies in the ellipse of radii a, b; the blunt one in the
+// ellipse of radii a, b / sqrt(1 - K) (1 + K x / a >= 1 - K) and in the box
+// [-a, 0] x [-bmax, bmax].  Exact for an ellipse, a circle and a tip.
+inline double support_bound(const egg_shape &S, double bmax, double vx, double vy) {
+    const double ax = S.a * vx, by = std::fabs(S.b * vy), flat = 1.0 - S.K;  // (K < 1: egg_shape_init refuses the rest)
+    const double pointed = vx > 0.0 ? std::sqrt(ax * ax + by * by) : by;
+    const double blunt_ellipse = vx < 0.0 ? std::sqrt(ax * ax + by * by / flat) : by / std::sqrt(flat);
+    const double blunt_box = S.a * max2(-vx, 0.0) + bmax * std::fabs(vy);
+    return max2(pointed, min2(blunt_ellipse, blunt_box));
+}
+
+// Separating axes the eggs' bounds give: the boxes [-a, a] x [-bmax, bmax]
+// about the two eggs' geometric centres (each egg lies in its own) along
+// their four axes, and the line of the centres with support_bound.
+// Separated along one, the eggs are apart.  Exact, and cheap next to a
+// search: the batch and the depth query run it on every pair that passes
+// the bounding circles; the GP pair queries, mostly asked about touching
+// pairs, do without.  Two circles skip it: their circles are exact.  bmax
+// comes from its closed form; the margin, far above the rounding of T12,
+// keeps every pair that touches to within 1e-12 of the sizes.
+inline bool axes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
     if (both_circles(s1, s2)) return false;
     const double h1 = widest_halfwidth(s1.b, s1.K), h2 = widest_halfwidth(s2.b, s2.K);
     const double margin = 1e-12 * (s1.a + s2.a + h1 + h2);
@@ -122,7 +136,13 @@ inline bool boxes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T
     // along egg 1's axes: the offset turned back into egg 1's frame
     const double u = T12.r00 * T12.ox + T12.r10 * T12.oy, v = T12.r01 * T12.ox + T12.r11 * T12.oy;
     if (std::fabs(u) > s1.a + s2.a * ac + h2 * as + margin) return true;
-    return std::fabs(v) > h1 + s2.a * as + h2 * ac + margin;
+    if (std::fabs(v) > h1 + s2.a * as + h2 * ac + margin) return true;
+    // along the line of the centres: egg 2's support towards egg 1, along
+    // (ox, oy) / d in its frame, and egg 1's towards egg 2, along -(u, v) / d
+    const double d = norm2(T12.ox, T12.oy);
+    if (!(d > 0.0)) return false;
+    const double w = 1.0 / d;
+    return support_bound(s2, h2, T12.ox * w, T12.oy * w) + support_bound(s1, h1, -u * w, -v * w) + margin < d;
 }
 
 // What the two shapes alone decide (no pose).

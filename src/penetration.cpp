@@ -713,9 +713,9 @@ EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, con
     PairFrame f;
     const bool apart = !pair_frame(s1, q1, s2, q2, &f);
     if (circles_apart) *circles_apart = apart;
-    // apart by the bounding circles or by the boxes (classify.hpp: exact):
+    // apart by the bounding circles or by the bounds' axes (classify.hpp: exact):
     // no search can then report an overlap, however thin the eggs
-    if (apart || boxes_apart(s1, s2, f.T12)) return EGG_OK;
+    if (apart || axes_apart(s1, s2, f.T12)) return EGG_OK;
     const PairKind kind = classify_shapes(s1, s2);
     const bool circles = kind.circles;
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)

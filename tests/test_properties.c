@@ -151,6 +151,70 @@ static void test_box_faces(void **state) {
     print_message("box faces: %d placements\n", checked);
 }
 
+/* The line of the centres as a separating axis (src/classify.hpp's
+   support_bound, before any search in the depth query and the batch): a
+   small circle, whose bound is exact, placed along 16 directions from an
+   egg's geometric centre where the two first touch (bisection on
+   egg_touching, which does without the test), then 1e-9 of the egg's
+   smaller radius nearer or farther.  Nearer is touching in the depth query
+   and in the batch at every level, farther is not: the egg's bound never
+   lies below its support, at K from 0 to 0.99999, a/b from 1/20 to 20,
+   sizes 1e-6 to 1e3, far from the origin. */
+static void test_centre_line_axis(void **state) {
+    const double Ks[] = {0.0, 0.6, 0.99, 0.99999};
+    const double aspects[] = {1.0, 3.0, 20.0, 1.0 / 20.0};
+    const double scales[] = {1e-6, 1.0, 1e3};
+    size_t i, j, k;
+    int checked = 0;
+    (void)state;
+    for (i = 0; i < 4; ++i)
+        for (j = 0; j < 4; ++j)
+            for (k = 0; k < 3; ++k) {
+                const double a = scales[k] * sqrt(aspects[j]), b = scales[k] / sqrt(aspects[j]), o = 1e3 * scales[k];
+                const double theta = 0.3 + i + j, eps = 1e-9 * fmin(a, b);
+                egg_shape s[2];
+                int dir, sign;
+                assert_int_equal(egg_shape_init(&s[0], a, b, Ks[i]), EGG_OK);
+                assert_int_equal(egg_shape_init(&s[1], 1e-3 * fmin(a, b), 1e-3 * fmin(a, b), 0.0), EGG_OK);
+                for (dir = 0; dir < 16; ++dir) {
+                    const double phi = 6.283185307179586 * (dir + 0.37) / 16, ux = cos(phi), uy = sin(phi);
+                    /* egg 1's geometric centre at (o, o): its mass centre is (xc, 0) of it, turned */
+                    egg_pose q[2];
+                    double lo = 0.0, hi = 2.0 * (s[0].rbound + s[1].rbound) + fabs(s[0].xc);
+                    int it, touching;
+                    q[0].x = o + cos(theta) * s[0].xc;
+                    q[0].y = o + sin(theta) * s[0].xc;
+                    q[0].theta = theta;
+                    q[1].theta = 0.0;
+                    for (it = 0; it < 80; ++it) {
+                        const double mid = 0.5 * (lo + hi);
+                        q[1].x = o + mid * ux;
+                        q[1].y = o + mid * uy;
+                        egg_touching(&s[0], &q[0], &s[1], &q[1], NULL, &touching);
+                        if (touching) lo = mid; else hi = mid;
+                    }
+                    for (sign = -1; sign <= 1; sign += 2) {
+                        const double dist = (sign > 0 ? lo : hi) - sign * eps; /* sign +1: nearer, overlapping */
+                        egg_pair pr = {0, 1};
+                        int shape_of[2] = {0, 1}, count, level;
+                        egg_contact c, batch;
+                        q[1].x = o + dist * ux;
+                        q[1].y = o + dist * uy;
+                        assert_int_equal(egg_penetration_query(&s[0], &q[0], &s[1], &q[1], NULL, &c), EGG_OK);
+                        assert_int_equal(c.touching, sign > 0);
+                        for (level = EGG_LEVEL_TOUCHING; level <= EGG_LEVEL_DEPTH; ++level) {
+                            assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, level, NULL, 1, NULL,
+                                                                &batch, 1, &count, NULL),
+                                             EGG_OK);
+                            assert_int_equal(count, sign > 0);
+                        }
+                        checked++;
+                    }
+                }
+            }
+    print_message("centre line: %d placements\n", checked);
+}
+
 /* Named configurations against the reference and the GSL path: coincident
    poses, one egg inside the other, tip to tip, blunt to blunt, a tip into
    the flank by the blunt end, and a graze past the ghost zone at K near 1
@@ -353,6 +417,7 @@ int main(void) {
         cmocka_unit_test(test_extreme_grid),
         cmocka_unit_test(test_box_faces),
         cmocka_unit_test(test_box_of_needle),
+        cmocka_unit_test(test_centre_line_axis),
         cmocka_unit_test(test_named_configurations),
         cmocka_unit_test(test_slide_through_contact),
         cmocka_unit_test(test_rotate_through_contact),
