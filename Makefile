@@ -6,7 +6,7 @@
 #   make bench     the benchmarks: every call's cost, scenes, the GP contact against
 #                  the true depth, and the speed-accuracy trade against the alternatives
 #                  (tables, build/*.csv and build/*.svg)
-#   make host-bench  the LIGGGHTS host's scaling (1e4, 1e5 eggs; 1, 2 ranks; both contacts; demo and extreme shapes)
+#   make host-bench  the LIGGGHTS host's scaling (a gas of 1e4, 1e5 eggs, a pack of 900; 1, 2 ranks; both contacts; demo and extreme shapes)
 #   make study     the packing and biaxial study across K in the LIGGGHTS host (circles,
 #                  K = 0, 0.3, 0.6, 0.9 at a/b = 1.5; 3000 eggs each on 2 ranks): table and
 #                  charts in build/study (QUICK=1: 300 eggs to 5% strain, as CI runs it)
@@ -166,8 +166,9 @@ host-demo: deps
 	cmake --build $(CMAKE_BUILD) -j 2 --target liggghts-egg egg-svg
 	sh liggghts/host-demo $(CMAKE_BUILD)
 
-# the host's scaling: steps per second for 1e4 and 1e5 eggs on 1 and 2 ranks,
-# and the same number of circles with LIGGGHTS' own granular model
+# the host's scaling: steps per second for a gas of 1e4 and 1e5 eggs and a
+# settled pack of 900, on 1 and 2 ranks, and the same number of circles with
+# LIGGGHTS' own granular model
 host-bench: deps
 	cmake -S . -B $(CMAKE_BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(CMAKE_BUILD) -j 2 --target liggghts-egg
