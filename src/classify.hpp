@@ -108,12 +108,13 @@ inline bool same_set(const egg_shape &s1, const egg_shape &s2, const Frame &T) {
 // 1 + K x / a >= 1) lies in the ellipse of radii a, b; the blunt one in the
 // ellipse of radii a, b / sqrt(1 - K) (1 + K x / a >= 1 - K) and in the box
 // [-a, 0] x [-bmax, bmax].  Exact for an ellipse, a circle and a tip.
+// (Facing +x the box is the tighter: bmax <= b / sqrt(1 - K).)
 inline double support_bound(const egg_shape &S, double bmax, double vx, double vy) {
-    const double ax = S.a * vx, by = std::fabs(S.b * vy), flat = 1.0 - S.K;  // (K < 1: egg_shape_init refuses the rest)
+    const double ax = S.a * vx, by = std::fabs(S.b * vy);
     const double pointed = vx > 0.0 ? std::sqrt(ax * ax + by * by) : by;
-    const double blunt_ellipse = vx < 0.0 ? std::sqrt(ax * ax + by * by / flat) : by / std::sqrt(flat);
     const double blunt_box = S.a * max2(-vx, 0.0) + bmax * std::fabs(vy);
-    return max2(pointed, min2(blunt_ellipse, blunt_box));
+    const double blunt = vx < 0.0 ? min2(std::sqrt(ax * ax + by * by / (1.0 - S.K)), blunt_box) : blunt_box;
+    return max2(pointed, blunt);  // (K < 1: egg_shape_init refuses the rest)
 }
 
 // Separating axes the eggs' bounds give: the boxes [-a, a] x [-bmax, bmax]
