@@ -110,7 +110,15 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, Confirm c
         if (m2.g < 0.0) {  // the first search missed the overlap
             r.touching = true;
             if (level == Level::kTouching) return r;
-            const Minimum again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, Sampling::kDense));
+            // from the point where egg 2 enters egg 1, first with the
+            // pair's own starts (almost always enough: the valley is at
+            // hand), then densely (a twentieth of egg 2's size apart)
+            Minimum again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, Sampling::kPair));
+            if (!(again.g < 0.0)) {
+                const int spent = again.evaluations;
+                again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, Sampling::kDense));
+                again.evaluations += spent;
+            }
             r.evaluations += again.evaluations;
             if (again.g < m1.g) m1 = again;
             r.converged = m1.converged && m2.converged;
