@@ -53,8 +53,10 @@ inline void unit_scaled(double x, double y, double *c, double *s) {
 // cb, sn_b: cos and sin of qb.theta (the caller needs them for output too).
 inline Frame frame_between(const egg_shape &sa, const egg_pose &qa, double ca, double sna,
                            const egg_shape &sb, const egg_pose &qb, double cb, double snb) {
-    const double cr = ca * cb + sna * snb;  // cos(theta_a - theta_b)
-    const double sr = sna * cb - ca * snb;  // sin(theta_a - theta_b)
+    // (both lanes written as additions: GCC's SLP vectorizer fuses an
+    // add/subtract pair into vfmaddsub, tests/consumers/no_fma.sh)
+    const double cr = ca * cb + sna * snb;     // cos(theta_a - theta_b)
+    const double sr = sna * cb + ca * -snb;    // sin(theta_a - theta_b)
     const double dx = qa.x - qb.x, dy = qa.y - qb.y;
     const double lx = cb * dx + snb * dy, ly = -snb * dx + cb * dy;  // R(-theta_b) d
     // local point p of A -> R (p - (xc_a, 0)) + R(-theta_b) d + (xc_b, 0)
