@@ -211,7 +211,7 @@ sanitize: deps
 	    -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" -DCMAKE_SHARED_LINKER_FLAGS="$(SAN_FLAGS)"
 	cmake --build $(BUILD)/asan -j 2
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir $(BUILD)/asan \
-	    --output-on-failure -j 2 -E "consumers|exported_symbols|abi_baseline|clones_same_bits|bench_quick|tradeoff_quick|host_"
+	    --output-on-failure -j 2 -E "consumers|exported_symbols|abi_baseline|clones_same_bits|bench_quick|tradeoff_quick|verdict_sweep|host_"
 	# (without OpenMP, whose runtime is not instrumented, and without the ifunc
 	# clones: their resolver runs in the loader, before
 	# ThreadSanitizer's runtime is up, and crashes instrumented)

@@ -10,6 +10,13 @@ endif()
 add_executable(egg_verdicts verdicts.c)
 target_include_directories(egg_verdicts PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(egg_verdicts PRIVATE eggcontact_static m)
+if(BUILD_TESTING)
+  # 4e5 pairs (about 12 s), every verdict against the depth: the test that
+  # catches a separating line (src/query.cpp, separated_at) proving a miss
+  # where the eggs touch.  Mutated to take egg 2's support point from its
+  # start, unconverged, the sweep finds 4 disagreements; the unit tests none.
+  add_test(NAME verdict_sweep COMMAND egg_verdicts 400000 12)
+endif()
 
 # Mixed high-K pairs against the reference (--check) and for instruction counts.
 add_executable(egg_mixed_high_k mixed_high_k.c)

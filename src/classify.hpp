@@ -45,6 +45,17 @@ constexpr double kHighK = 0.9;
 // a factor 2 in 1 - K, which sets the blunt end's curvature radius,
 // b^2 / (a (1 - K)).
 constexpr double kFlatFacesK = 0.97;
+// The GP searches of elongated pairs start from the two cheap starts alone,
+// and sample (above) only where what those find is not certain: a miss that
+// no separating line proves (query.cpp, separated_at), or an overlap
+// |P1 - P2| of kLightOverlap or more of the smaller b, where either
+// boundary can hold several valleys inside the other egg.  Measured (issue
+// 24): the tests' moderate pairs rotated through deeper contact and the
+// extreme grid need the samples at 1 (overlaps of 1.3 b there), pass at 0.5;
+// 8e5 random pairs (overlaps to 0.2 b, a/b to 20, K to 0.9999) gave the
+// same verdicts and overlaps (to 1e-10 of the size) as the sampled search
+// at 0.2 and at 0.05.
+constexpr double kLightOverlap = 0.2;
 // The first GP search runs along egg 1's boundary.  Along a larger egg
 // elongated beyond kMissAspect (but not beyond kElongatedAspect: those are
 // sampled), a smaller egg's overlap covers a narrow range of the boundary

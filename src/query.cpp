@@ -39,6 +39,8 @@ namespace {
 
 // How a search samples its starts beyond the two cheap ones.
 enum class Sampling {
+    kLocal,  // none: the two cheap starts alone, for a search that something
+             // else backs (gp_solve: a certificate, or a sampled search after)
     kPair,   // the pair's sampled starts (PairKind::samples: none for most pairs)
     kDense,  // by arc length, a twentieth of the other egg's size apart: the
              // second look when an overlap is certain but hidden
@@ -71,20 +73,26 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 
 // The GP method for one pair, whatever solves the two 1-D searches:
 // search1(request) gives P1 (in egg 2's frame), search2(request) P2 (in egg
-// 1's frame).
+// 1's frame), apart(m1) proves a miss from the first search's answer (or
+// cannot: false).
 // Touching: f2(P1) < 0, or one egg inside the other (a mass centre inside):
 // every case of docs/definitions.md, the same set included, with one search
 // on a near miss.  Where the first search may miss (`confirm()`, asked only
-// then: classify.hpp's confirms_miss) a near miss is confirmed by the second search, and
-// P1 searched again from P2 and a dense sampling if that one finds an
-// overlap (the overlap is then certain, P1 hides in a narrow valley: rare,
-// allowed to cost).  `Deep`
-// (Path::kDeep; Newton only: GSL's grid is global): the searches can stop in
-// a local minimum, so a near miss is decided by a sampled search, and with
-// `deep_points` the particular points are checked by sampled searches.
-template <bool Deep, class Confirm, class Search1, class Search2>
-GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, Confirm confirm, bool deep_points,
-                  Search1 search1, Search2 search2) {
+// then: classify.hpp's confirms_miss) a near miss is first put to apart(),
+// then confirmed by the second search, and P1 searched again from P2 if
+// that one finds an overlap (the overlap is then certain, P1 hides in a
+// narrow valley: rare, allowed to cost).  `Deep` (Path::kDeep; Newton only:
+// GSL's grid is global): the searches can stop in a local minimum, so a
+// near miss is decided by a sampled search, and with `deep_points` the
+// particular points are checked by sampled searches.
+// Elongated pairs (`Sampled`, not deep) search from their two cheap starts
+// alone first, and all over again with their sampled starts only where that
+// is not certain: a miss that apart() does not prove, or an overlap that is
+// not light (|P1 - P2| of light_overlap or more: either boundary may then
+// hold several valleys inside the other egg).
+template <bool Deep, bool Sampled, class Confirm, class Apart, class Search1, class Search2>
+GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, double light_overlap,
+                  Confirm confirm, Apart apart, bool deep_points, Search1 search1, Search2 search2) {
     const double near12 = st.near12;
     const bool centre_in = st.near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
     const Goal goal = level == Level::kTouching ? Goal::kSign : Goal::kMinimum;
@@ -100,58 +108,78 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, Confirm c
         r.touching = true;  // a mass centre inside the other egg: certain, no search
         return r;
     }
-    Minimum m1 = search1(from_centre(st.u1x, st.u1y, Sampling::kPair));
-    r.evaluations = m1.evaluations;
-    r.converged = m1.converged;
-    r.touching = m1.g < 0.0 || centre_in;
-    if (!r.touching && (Deep || confirm())) {
-        const Minimum m2 = search2(from_centre(st.u2x, st.u2y, Sampling::kPair));
-        r.evaluations += m2.evaluations;
-        if (m2.g < 0.0) {  // the first search missed the overlap
-            r.touching = true;
-            if (level == Level::kTouching) return r;
-            // from the point where egg 2 enters egg 1, first with the
-            // pair's own starts (almost always enough: the valley is at
-            // hand), then densely (a twentieth of egg 2's size apart)
-            Minimum again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, Sampling::kPair));
-            if (!(again.g < 0.0)) {
-                const int spent = again.evaluations;
-                again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, Sampling::kDense));
-                again.evaluations += spent;
+    // (one call site per search, each inlined once: a loop over the attempts)
+    Sampling sampling = Sampled && !Deep ? Sampling::kLocal : Sampling::kPair;
+    int spent = 0;  // the evaluations of an attempt given up
+    for (;;) {
+        const bool local = sampling == Sampling::kLocal;
+        Minimum m1 = search1(from_centre(st.u1x, st.u1y, sampling));
+        r.evaluations = spent + m1.evaluations;
+        r.converged = m1.converged;
+        r.touching = m1.g < 0.0 || centre_in;
+        if (!r.touching && (Sampled || Deep || confirm())) {
+            if (apart(m1)) return r;  // a separating line: certain
+            if (local) {
+                sampling = Sampling::kPair;
+                spent = r.evaluations;
+                continue;
             }
-            r.evaluations += again.evaluations;
-            if (again.g < m1.g) m1 = again;
-            r.converged = m1.converged && m2.converged;
         }
+        if (!r.touching && (Deep || confirm())) {
+            const Minimum m2 = search2(from_centre(st.u2x, st.u2y, Sampling::kPair));
+            r.evaluations += m2.evaluations;
+            if (m2.g < 0.0) {  // the first search missed the overlap
+                r.touching = true;
+                if (level == Level::kTouching) return r;
+                // from the point where egg 2 enters egg 1: the cheap starts
+                // (almost always enough: the valley is at hand), then densely
+                // (a twentieth of egg 2's size apart)
+                Minimum again{};
+                for (int pass = 0; pass < 2; ++pass) {
+                    const Sampling s = pass == 0 ? Sampling::kLocal : Sampling::kDense;
+                    again = search1(near_point(st.u1x, st.u1y, m2.X, m2.Y, s));
+                    r.evaluations += again.evaluations;
+                    if (again.g < 0.0) break;
+                }
+                if (again.g < m1.g) m1 = again;
+                r.converged = m1.converged && m2.converged;
+            }
+        }
+        // one sampled search for a deep pair: it decides a near miss that
+        // both searches saw (the boundaries cross or not), and checks a P1
+        // that may sit in a local valley
+        const bool decide = Deep && !r.touching, check = deep_points && r.touching && level == Level::kContact;
+        if (decide || check) {
+            const Minimum again = search1(from_centre(st.u1x, st.u1y, Sampling::kDeep));
+            r.evaluations += again.evaluations;
+            if (decide ? again.g < m1.g : clearly_lower(again, m1)) m1 = again;
+            r.touching = r.touching || m1.g < 0.0;
+            r.converged = (decide || r.converged) && m1.converged;
+        }
+        if (!r.touching || level == Level::kTouching) return r;
+        // P2 from P1, where egg 1 enters egg 2 (the boundaries cross near
+        // it); a missed valley is searched for densely (rare); deep pairs
+        // search densely anyway
+        Minimum m2 = search2(near_point(st.u2x, st.u2y, m1.X, m1.Y, sampling));
+        r.evaluations += m2.evaluations;
+        const bool missed = missed_valley(m1.g, m2.g, near12);
+        if (missed || deep_points) {
+            const Minimum again =
+                search2(near_point(st.u2x, st.u2y, m1.X, m1.Y, missed ? Sampling::kDense : Sampling::kDeep));
+            r.evaluations += again.evaluations;
+            if (missed ? again.g < m2.g : clearly_lower(again, m2)) m2 = again;
+        }
+        T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
+        if (local && !(norm2(m1.X - r.p2x, m1.Y - r.p2y) < light_overlap)) {
+            sampling = Sampling::kPair;  // not a light overlap
+            spent = r.evaluations;
+            continue;
+        }
+        r.p1x = m1.X;
+        r.p1y = m1.Y;
+        r.converged = r.converged && m2.converged;
+        return r;
     }
-    // one sampled search for a deep pair: it decides a near miss that both
-    // searches saw (the boundaries cross or not), and checks a P1 that may
-    // sit in a local valley
-    const bool decide = Deep && !r.touching, check = deep_points && r.touching && level == Level::kContact;
-    if (decide || check) {
-        const Minimum again = search1(from_centre(st.u1x, st.u1y, Sampling::kDeep));
-        r.evaluations += again.evaluations;
-        if (decide ? again.g < m1.g : clearly_lower(again, m1)) m1 = again;
-        r.touching = r.touching || m1.g < 0.0;
-        r.converged = (decide || r.converged) && m1.converged;
-    }
-    if (!r.touching || level == Level::kTouching) return r;
-    r.p1x = m1.X;
-    r.p1y = m1.Y;
-    Minimum m2 = search2(near_point(st.u2x, st.u2y, m1.X, m1.Y, Sampling::kPair));
-    r.evaluations += m2.evaluations;
-    // a missed valley is searched for densely (rare); deep pairs search
-    // densely anyway
-    const bool missed = missed_valley(m1.g, m2.g, near12);
-    if (missed || deep_points) {
-        const Minimum again =
-            search2(near_point(st.u2x, st.u2y, m1.X, m1.Y, missed ? Sampling::kDense : Sampling::kDeep));
-        r.evaluations += again.evaluations;
-        if (missed ? again.g < m2.g : clearly_lower(again, m2)) m2 = again;
-    }
-    r.converged = r.converged && m2.converged;
-    T12.apply(m2.X, m2.Y, &r.p2x, &r.p2y);
-    return r;
 }
 
 // B's potential along A's boundary, for the Newton loop.
@@ -374,6 +402,36 @@ Minimum newton_from(const Obj &obj, const TwoStarts &two, Samples smp, const Set
 }
 
 
+// A miss made certain by a separating line: at P1 (the first search's
+// answer, egg 1's point where egg 2's potential is least, in egg 2's frame)
+// egg 2's potential gradient d is along egg 1's normal, so the line normal
+// to d through P1 is the natural candidate.  It separates the eggs (both
+// convex) when egg 2's support along d lies below egg 1's least point along
+// d, each support point found by Newton along its boundary (unimodal there).
+// A boundary point never overshoots its support, and a converged one falls
+// short of it by far less than the margin: the test is exact to the margin,
+// the one of axes_apart.  Its own tolerance, apart from the user's, keeps it
+// so.  (It fails, and the caller searches on, wherever the eggs touch.)
+constexpr double kCertificateTol = 1e-8;
+template <bool Egg1, bool Egg2>
+bool separated_at(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Minimum &m1,
+                  const Settings &set) {
+    double gx, gy, dx, dy, c, s;
+    potential_gradient(s2, m1.X, m1.Y, &gx, &gy);
+    unit(gx, gy, &dx, &dy);
+    // egg 2's support along d, from its ellipse's
+    unit(s2.a * dx, s2.b * dy, &c, &s);
+    const Support w2 = support_along<Egg2>(s2, dx, dy, c, s, kCertificateTol, set.max_iter);
+    // egg 1's least point along d: its support along -d (in its frame,
+    // -R^T d), from P1
+    const double ex = -(T12.r00 * dx + T12.r10 * dy), ey = -(T12.r01 * dx + T12.r11 * dy);
+    const Support w1 = support_along<Egg1>(s1, ex, ey, m1.c, m1.s, kCertificateTol, set.max_iter);
+    if (!w1.converged || !w2.converged) return false;
+    // d . (R p + o) = d . o - e . p for egg 1's point p
+    const double gap = (dx * T12.ox + dy * T12.oy - (ex * w1.x + ey * w1.y)) - (dx * w2.x + dy * w2.y);
+    return gap > 1e-12 * (s1.rbound + s2.rbound);
+}
+
 // The Newton GP solve, for deep pairs (Deep) or the others.
 template <bool Egg1, bool Egg2, bool Deep>
 GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Frame &T21,
@@ -401,7 +459,12 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
     auto search1 = [&](const SearchRequest &q) { return search(s1, s2, along1, q); };
     auto search2 = [&](const SearchRequest &q) { return search(s2, s1, along2, q); };
     auto confirm = [&]() { return confirms_miss(kind, s1, s2); };
-    return gp_solve<Deep>(T12, st, level, confirm, deep_points, search1, search2);
+    auto apart = [&](const Minimum &m1) { return separated_at<Egg1, Egg2>(s1, s2, T12, m1, set); };
+    const double light_overlap = kLightOverlap * min2(s1.b, s2.b);
+    // (elongated pairs apart: the common path's copy stays free of their attempts)
+    if (!Deep && kind.hard())
+        return gp_solve<Deep, true>(T12, st, level, light_overlap, confirm, apart, deep_points, search1, search2);
+    return gp_solve<Deep, false>(T12, st, level, light_overlap, confirm, apart, deep_points, search1, search2);
 }
 
 // Deep pairs, out of line: their sampled searches, inlined into the hot
@@ -480,7 +543,9 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     const int n = gsl_samples(s1, s2);
     auto search1 = [&](const SearchRequest &) { return gsl_minimize(f1, n, gsl_tolerance(set), set.tol, set.max_iter); };
     auto search2 = [&](const SearchRequest &) { return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter); };
-    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, [] { return false; }, false, search1, search2);
+    auto never = [](const Minimum &) { return false; };
+    return gp_solve<false, false>(T12, pair_starts(s1, s2, T12, T21), level, 0.0, [] { return false; }, never,
+                           false, search1, search2);
 }
 
 // The particular points along the pair's path (any but kSameSet).
