@@ -85,13 +85,13 @@ inline bool clearly_lower(const Minimum &dense, const Minimum &local) {
 // GSL's grid is global): the searches can stop in a local minimum, so a
 // near miss is decided by a sampled search, and with `deep_points` the
 // particular points are checked by sampled searches.
-// Elongated pairs (`Sampled`, not deep) search from their two cheap starts
+// Elongated pairs (`sampled`, not deep) search from their two cheap starts
 // alone first, and all over again with their sampled starts only where that
 // is not certain: a miss that apart() does not prove, or an overlap that is
 // not light (|P1 - P2| of light_overlap or more: either boundary may then
 // hold several valleys inside the other egg).
-template <bool Deep, bool Sampled, class Confirm, class Apart, class Search1, class Search2>
-GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, double light_overlap,
+template <bool Deep, class Confirm, class Apart, class Search1, class Search2>
+GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool sampled, double light_overlap,
                   Confirm confirm, Apart apart, bool deep_points, Search1 search1, Search2 search2) {
     const double near12 = st.near12;
     const bool centre_in = st.near21 < 0.0 || near12 < 0.0;  // a mass centre inside the other egg
@@ -109,7 +109,7 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, double li
         return r;
     }
     // (one call site per search, each inlined once: a loop over the attempts)
-    Sampling sampling = Sampled && !Deep ? Sampling::kLocal : Sampling::kPair;
+    Sampling sampling = sampled && !Deep ? Sampling::kLocal : Sampling::kPair;
     int spent = 0;  // the evaluations of an attempt given up
     for (;;) {
         const bool local = sampling == Sampling::kLocal;
@@ -117,7 +117,7 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, double li
         r.evaluations = spent + m1.evaluations;
         r.converged = m1.converged;
         r.touching = m1.g < 0.0 || centre_in;
-        if (!r.touching && (Sampled || Deep || confirm())) {
+        if (!r.touching && (sampled || Deep || confirm())) {
             if (apart(m1)) return r;  // a separating line: certain
             if (local) {
                 sampling = Sampling::kPair;
@@ -412,9 +412,11 @@ Minimum newton_from(const Obj &obj, const TwoStarts &two, Samples smp, const Set
 // short of it by far less than the margin: the test is exact to the margin,
 // the one of axes_apart.  Its own tolerance, apart from the user's, keeps it
 // so.  (It fails, and the caller searches on, wherever the eggs touch.)
+// (Out of line: asked only on near misses, inlined into every search's
+// clone it doubled the library's compile time.)
 constexpr double kCertificateTol = 1e-8;
 template <bool Egg1, bool Egg2>
-bool separated_at(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Minimum &m1,
+EGG_SIDE_CLONES bool separated_at(const egg_shape &s1, const egg_shape &s2, const Frame &T12, const Minimum &m1,
                   const Settings &set) {
     double gx, gy, dx, dy, c, s;
     potential_gradient(s2, m1.X, m1.Y, &gx, &gy);
@@ -461,10 +463,7 @@ GpResult newton_gp_solve(const egg_shape &s1, const egg_shape &s2, const Frame &
     auto confirm = [&]() { return confirms_miss(kind, s1, s2); };
     auto apart = [&](const Minimum &m1) { return separated_at<Egg1, Egg2>(s1, s2, T12, m1, set); };
     const double light_overlap = kLightOverlap * min2(s1.b, s2.b);
-    // (elongated pairs apart: the common path's copy stays free of their attempts)
-    if (!Deep && kind.hard())
-        return gp_solve<Deep, true>(T12, st, level, light_overlap, confirm, apart, deep_points, search1, search2);
-    return gp_solve<Deep, false>(T12, st, level, light_overlap, confirm, apart, deep_points, search1, search2);
+    return gp_solve<Deep>(T12, st, level, kind.hard(), light_overlap, confirm, apart, deep_points, search1, search2);
 }
 
 // Deep pairs, out of line: their sampled searches, inlined into the hot
@@ -544,7 +543,7 @@ EGG_COLD GpResult gsl_gp(const egg_shape &s1, const egg_shape &s2, const Frame &
     auto search1 = [&](const SearchRequest &) { return gsl_minimize(f1, n, gsl_tolerance(set), set.tol, set.max_iter); };
     auto search2 = [&](const SearchRequest &) { return gsl_minimize(f2, n, gsl_tolerance(set), set.tol, set.max_iter); };
     auto never = [](const Minimum &) { return false; };
-    return gp_solve<false, false>(T12, pair_starts(s1, s2, T12, T21), level, 0.0, [] { return false; }, never,
+    return gp_solve<false>(T12, pair_starts(s1, s2, T12, T21), level, false, 0.0, [] { return false; }, never,
                            false, search1, search2);
 }
 
