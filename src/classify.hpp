@@ -20,7 +20,8 @@ enum class Level {
 
 // Beyond this aspect ratio the GP potential along the other egg's boundary
 // can hold a valley at each place where one egg passes the other, narrower
-// than the two cheap starts tell apart: the searches sample their starts.
+// than the two cheap starts tell apart: the searches sample their starts
+// (where the cheap starts' answer is not certain, kLightOverlap below).
 constexpr double kElongatedAspect = 3.0;
 // (sampled starts grow with the aspect ratio up to this one, then stay)
 constexpr double kMostSampledAspect = 64.0;
@@ -86,7 +87,7 @@ inline bool both_circles(const egg_shape &s1, const egg_shape &s2) {
     return s1.kind == EGG_KIND_CIRCLE && s2.kind == EGG_KIND_CIRCLE;
 }
 
-// Sampled starts of each GP search: for elongated pairs kSamplesPerAspect
+// Sampled starts of a sampled GP search: for elongated pairs kSamplesPerAspect
 // per unit of the larger aspect ratio; 0 for the rest.
 inline int start_samples(const egg_shape &A, const egg_shape &B) {
     const double r = min2(max2(A.aspect, B.aspect), kMostSampledAspect);
@@ -162,7 +163,7 @@ struct PairKind {
     bool circles;      // both circles: closed forms
     bool high_k;       // either egg's K above kHighK
     bool flat_faces;   // both eggs' K above kFlatFacesK
-    int samples;       // sampled starts of each GP search (elongated), else 0
+    int samples;       // sampled starts of a GP search's sampled attempt (elongated), else 0
     bool hard() const { return samples != 0; }
 };
 

@@ -117,15 +117,14 @@ GpResult gp_solve(const Frame &T12, const PairStarts &st, Level level, bool samp
         r.evaluations = spent + m1.evaluations;
         r.converged = m1.converged;
         r.touching = m1.g < 0.0 || centre_in;
-        if (!r.touching && (sampled || Deep || confirm())) {
+        // (confirm() holds for every sampled pair: classify.hpp's confirms_miss)
+        if (!r.touching && (Deep || confirm())) {
             if (apart(m1)) return r;  // a separating line: certain
             if (local) {
                 sampling = Sampling::kPair;
                 spent = r.evaluations;
                 continue;
             }
-        }
-        if (!r.touching && (Deep || confirm())) {
             const Minimum m2 = search2(from_centre(st.u2x, st.u2y, Sampling::kPair));
             r.evaluations += m2.evaluations;
             if (m2.g < 0.0) {  // the first search missed the overlap
@@ -409,8 +408,8 @@ Minimum newton_from(const Obj &obj, const TwoStarts &two, Samples smp, const Set
 // convex) when egg 2's support along d lies below egg 1's least point along
 // d, each support point found by Newton along its boundary (unimodal there).
 // A boundary point never overshoots its support, and a converged one falls
-// short of it by far less than the margin: the test is exact to the margin,
-// the one of axes_apart.  Its own tolerance, apart from the user's, keeps it
+// short of it by far less than the margin: the test is exact to the margin
+// (1e-12 of the sizes, as axes_apart's).  Its own tolerance, apart from the user's, keeps it
 // so.  (It fails, and the caller searches on, wherever the eggs touch.)
 // (Out of line: asked only on near misses, inlined into every search's
 // clone it doubled the library's compile time.)
