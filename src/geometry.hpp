@@ -100,6 +100,18 @@ inline double curvature_radius(const CurvePoint &p) {
 }
 inline double curvature_radius(const egg_shape &S, double c, double s) { return curvature_radius(curve_point(S, c, s)); }
 
+// A floor under the boundary's radius of curvature (docs/definitions.md,
+// "Curvature floor"): the egg is the egg a = b = 1 of the same K stretched
+// by diag(a, b), which multiplies a radius of curvature by at least
+// min(a, b)^3 / (a b); that egg's radii are at least (2/3) sqrt(1 - K)
+// (tests/test_internals.cpp; they tend to sqrt((1 - K) / 2) as K -> 1).
+// Exact for an ellipse.
+inline double curvature_radius_floor(const egg_shape &S) {
+    const double lo = min2(S.a, S.b), hi = max2(S.a, S.b);
+    const double unit = S.kind == EGG_KIND_EGG ? (2.0 / 3.0) * std::sqrt(1.0 - S.K) : 1.0;
+    return unit * lo * (lo / hi);
+}
+
 // Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (docs/definitions.md): equal
 // to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
 inline double potential(const egg_shape &sh, double x, double y) {

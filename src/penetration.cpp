@@ -8,13 +8,14 @@
 // global minimum of s, positive exactly when the eggs overlap (the
 // separating-axis theorem; eggs are convex).  The search, from 8 boundary
 // samples of each egg spread in normal angle (Rim), in phases (newton_mtd):
-//  1. light_fan, every pair (light pairs, the common case, end here; with
-//     two flat faces after phase 4's descents): s at the normals of one egg's
-//     samples (Fan), that egg's support point exact, the other's its best
-//     sample; from the lowest, Newton on (phi, t1, t2) together (joint_mtd;
-//     where it gives up, the nested search nested_mtd); then from the lowest
-//     other sampled valley that may hide a lower minimum, and from every
-//     sample below the minimum found;
+//  1. light_fan, every pair: s at the normals of one egg's samples (Fan),
+//     that egg's support point exact, the other's its best sample; from the
+//     lowest, Newton on (phi, t1, t2) together (joint_mtd; where it gives
+//     up, the nested search nested_mtd).  A minimum below the sum of the
+//     eggs' curvature floors is the only valley there is: light pairs, the
+//     common case, end here.  Other light pairs search from the lowest
+//     other sampled valley that may hide a lower minimum and from every
+//     sample below the minimum found (with two flat faces, phase 4 too);
 //  2. merged_valleys, deep pairs (beyond kLightDepth): both eggs' 16
 //     directions, a descent from every sampled valley that may hide a lower
 //     minimum (with a flat face, high K in classify.hpp, from the lowest);
@@ -510,28 +511,38 @@ struct MtdSearch {
     }
 };
 
+// What phase 1 leaves to search.
+enum class Left {
+    kNothing,    // apart, or the one valley below the curvature floor
+    kFlatFaces,  // a light depth: with two flat faces, phase 4's descents
+    kDeep,       // phases 2 to 4
+};
+
 // Phase 1: one egg's 8 directions, that of the larger curvature radius, so
-// that the other's samples approximate its support the better.  True when
-// that settles the pair: a separating direction, or a light depth
-// (kLightDepth), after a descent from the lowest other sampled valley that
-// may hide a lower minimum and from every sample below the minimum found
-// (with two flat faces, kFlatFacesK, phase 4's descents follow).
-bool light_fan(MtdSearch &q, bool from1, Sample *start) {
+// that the other's samples approximate its support the better.  The first
+// descent settles the pair if it finds a separating direction, or a
+// minimum below the sum of the eggs' curvature floors: s has one critical
+// point below that sum (docs/definitions.md, "One valley below the
+// curvature floor").  A light depth (kLightDepth) above it is settled
+// after a descent from the lowest other sampled valley that may hide a
+// lower minimum and from every sample below the minimum found.
+Left light_fan(MtdSearch &q, bool from1, Sample *start) {
     (from1 ? q.r1 : q.r2).normals();
     const Fan fan = from1 ? Fan(q.r1, q.r2, true) : Fan(q.r2, q.r1, false);
     const egg_shape &other = from1 ? q.s2 : q.s1;
     *start = fan.sample(fan.best, other, q.T);
     q.descend(*start);
-    if (!(q.r.depth > 0.0)) return true;  // a separating direction: apart, whatever the other valleys
+    if (!(q.r.depth > 0.0)) return Left::kNothing;  // a separating direction: apart, whatever the other valleys
+    if (q.r.converged && q.r.depth < curvature_radius_floor(q.s1) + curvature_radius_floor(q.s2)) return Left::kNothing;
     const double size = min2(min2(q.s1.a, q.s1.b), min2(q.s2.a, q.s2.b));
-    if (!(q.r.depth < kLightDepth * size)) return false;
+    if (!(q.r.depth < kLightDepth * size)) return Left::kDeep;
     const double sign = from1 ? 1.0 : -1.0;  // (the fan's directions are sign times own's normals)
     const Valleys v = sampled_valleys<kRim>(Fan::Normals{fan}, sign * q.r.nc, sign * q.r.ns, q.r.depth);
     if (v.count > 0 && q.may_hide(fan.g[v.others[0]], v.gap2)) q.descend(fan.sample(v.others[0], other, q.T));
     const unsigned below = v.below & ~(1u << fan.best);
     for (int k = 0; below != 0u && k < kRim; ++k)
         if ((below >> k & 1u) && fan.g[k] < q.r.depth) q.descend(fan.sample(k, other, q.T));
-    return true;
+    return Left::kFlatFaces;
 }
 
 // Phase 2: both eggs' directions, 16 in all, merged in angular order (phase
@@ -612,8 +623,9 @@ MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, c
     MtdSearch q(s1, s2, T, set);
     const bool from1 = q.r1.rho_max >= q.r2.rho_max;
     Sample start{};
-    if (light_fan(q, from1, &start)) {
-        if (kind.flat_faces) flat_face_starts(q);  // two flat faces: their own Vs
+    const Left left = light_fan(q, from1, &start);
+    if (left != Left::kDeep) {
+        if (left == Left::kFlatFaces && kind.flat_faces) flat_face_starts(q);  // two flat faces: their own Vs
         return q.finish();
     }
     merged_valleys(q, kind.high_k, from1, &start);

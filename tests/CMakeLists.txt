@@ -36,6 +36,13 @@ egg_cmocka_test(test_batch)
 egg_cmocka_test(test_penetration)
 egg_cmocka_test(test_deep)
 
+# Claims inside the library (C++: it includes src/'s headers).
+add_executable(test_internals test_internals.cpp)
+set_target_properties(test_internals PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_include_directories(test_internals PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_internals PRIVATE eggcontact egg_reference ${EGG_CMOCKA} m)
+add_test(NAME test_internals COMMAND test_internals)
+
 # The public header is plain C89 and also C++.
 add_library(test_header_c89 OBJECT header_c89.c)
 set_target_properties(test_header_c89 PROPERTIES C_STANDARD 90 C_EXTENSIONS OFF)

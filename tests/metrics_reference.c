@@ -248,3 +248,8 @@ void ref_shape_metrics(double a_, double b_, double K_, int with_roundness, ref_
         out->inscribed = sqrtl(f1 > f2 ? f1 : f2);
     }
 }
+
+long double ref_rho_min(double a, double b, double K) {
+    make_nodes(a, b, K);
+    return best_node(a, b, K, rho, NULL);
+}
