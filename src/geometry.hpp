@@ -112,6 +112,14 @@ inline double curvature_radius_floor(const egg_shape &S) {
     return unit * lo * (lo / hi);
 }
 
+// A ceiling over it: that egg's largest radius is the blunt tip's, 1 / (1 -
+// K) (tests/test_internals.cpp), and the stretch multiplies a radius by at
+// most max(a, b)^3 / (a b).  Exact for an ellipse.
+inline double curvature_radius_ceiling(const egg_shape &S) {
+    const double lo = min2(S.a, S.b), hi = max2(S.a, S.b);
+    return hi * (hi / lo) / (1.0 - S.K);
+}
+
 // Clamped potential x^2/a^2 + (y^2/b^2) max(1 + kx, 0) - 1 (docs/definitions.md): equal
 // to f wherever a contact can be, >= 1/K^2 - 1 > 0 in the ghost zones.
 inline double potential(const egg_shape &sh, double x, double y) {

@@ -123,6 +123,21 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
         T.apply(p.x, p.y, &P1x, &P1y);
         const double Dx = P1x - q.x, Dy = P1y - q.y;
         const double depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
+        // Apart, proved on the way: a point whose normal makes an angle theta
+        // with n lies below its support by at most rho (1 - cos theta) <= rho
+        // sin^2 theta (an egg lies inside the disc of its curvature ceiling
+        // tangent at any of its points), so s(n) is below 0 too (a near miss
+        // needs no convergence).  (|p'|^2 = G1^2 + M1^2; M1 > 0, M2 < 0: the
+        // points face the direction, cos theta > 0.)  The depth reported is
+        // this point's s; the true one lies between it and 0.
+        if (depth < 0.0 && M1 > 0.0 && M2 < 0.0) {
+            const double v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;  // (no division: the test times v1 v2)
+            const double rho1 = curvature_radius_ceiling(s1), rho2 = curvature_radius_ceiling(s2);
+            if (rho1 * (G1 * G1) * v2 + rho2 * (G2 * G2) * v1 < -depth * (v1 * v2)) {
+                *out = MtdResult{nc, ns, depth, P1x, P1y, q.x, q.y, out->evaluations, true};
+                return true;
+            }
+        }
         // n' . P1'(t1) = n'_1 . p'(t1), the same in egg 1's frame; n' . P2'(t2) = M2
         const double B1 = M1, B2 = -M2;
         if (!(H1 < 0.0) || !(H2 > 0.0)) return false;  // not at the supports' maxima

@@ -199,6 +199,7 @@ static long double neg_dist2(const mr_point *p, const long double *x0) { return 
 static long double dist2(const mr_point *p, const long double *x0) { return sq(p->x - *x0) + sq(p->y); }
 static long double neg_y(const mr_point *p, const long double *unused) { (void)unused; return -p->y; }
 static long double rho(const mr_point *p, const long double *unused) { (void)unused; return curvature_radius(p); }
+static long double neg_rho(const mr_point *p, const long double *unused) { (void)unused; return -curvature_radius(p); }
 
 void ref_shape_metrics(double a_, double b_, double K_, int with_roundness, ref_metrics *out) {
     const long double a = a_, b = b_, K = K_;
@@ -252,4 +253,9 @@ void ref_shape_metrics(double a_, double b_, double K_, int with_roundness, ref_
 long double ref_rho_min(double a, double b, double K) {
     make_nodes(a, b, K);
     return best_node(a, b, K, rho, NULL);
+}
+
+long double ref_rho_max(double a, double b, double K) {
+    make_nodes(a, b, K);
+    return -best_node(a, b, K, neg_rho, NULL);
 }

@@ -35,6 +35,8 @@ typedef struct ref_metrics {
 void ref_shape_metrics(double a, double b, double K, int with_roundness, ref_metrics *out);
 /* The smallest curvature radius alone (the roundness pair's rho_min, faster). */
 long double ref_rho_min(double a, double b, double K);
+/* The largest curvature radius. */
+long double ref_rho_max(double a, double b, double K);
 
 void ref_make(ref_egg *e, double a, double b, double K, double x, double y, double theta);
 void ref_gp(const ref_egg *e1, const ref_egg *e2, ref_contact *out);

@@ -72,12 +72,39 @@ void test_curvature_floor_shapes(void **) {
     print_message("curvature floor, a/b 1e-4 to 1e4: at most %.6f of the smallest radius\n", nearest);
 }
 
+/* The depth search proves a near miss with the ceiling: at or above every
+   radius of curvature (docs/definitions.md, "Curvature floor").  For the
+   egg a = b = 1 it is the blunt tip's, 1 / (1 - K), checked here to be the
+   largest; for any a/b the stretch's factor max(a, b)^3 / (a b) carries it
+   over. */
+void test_curvature_ceiling(void **) {
+    const double aspects[] = {1e-4, 0.01, 0.3, 0.8, 1.0, 1.25, 3.0, 100.0, 1e4};
+    double nearest = 0.0;
+    for (double ab : aspects) {
+        for (int i = 0; i <= 100; ++i) {
+            const double K = i <= 60 ? 0.99 * i / 60 : 1.0 - 0.01 * std::pow(10.0, -7.0 * (i - 60) / 40.0);
+            const double a = std::sqrt(ab), b = 1.0 / std::sqrt(ab);
+            const double ceiling = egg::curvature_radius_ceiling(shape(a, b, K));
+            const double rho = static_cast<double>(ref_rho_max(a, b, K));
+            if (ab == 1.0) {  // the blunt tip's radius, the largest
+                const double tip = 1.0 / (1.0 - K);
+                if (!(rho <= tip * (1.0 + 1e-12))) print_message("K %.10g: largest radius %.15g, blunt tip %.15g\n", K, rho, tip);
+                assert_true(rho <= tip * (1.0 + 1e-12));
+            }
+            nearest = std::fmax(nearest, rho / ceiling);
+            assert_true(rho <= ceiling * (1.0 + 1e-12));
+        }
+    }
+    print_message("curvature ceiling, a/b 1e-4 to 1e4: the largest radius is at most %.6f of it\n", nearest);
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_curvature_floor_unit_egg),
         cmocka_unit_test(test_curvature_floor_shapes),
+        cmocka_unit_test(test_curvature_ceiling),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
