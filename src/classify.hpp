@@ -97,11 +97,15 @@ inline int start_samples(const egg_shape &A, const egg_shape &B) {
 // How near a point of sh's frame is to the egg, for the test of deep pairs:
 // the potential, but with the factor 1 + kx held at its least value on the
 // egg, 1 - K, behind the blunt end, so that it grows with |y| there instead
-// of opening into the ghost zones.  Below 0 exactly at the interior points
-// (docs/definitions.md); equal to the potential wherever x >= -a.
+// of opening into the ghost zones; and at least y^2 / 2b^2 - 1, for the egg
+// lies within |y| <= bmax <= sqrt(2) b (docs/definitions.md), while near a
+// flat blunt face (K -> 1, 1 + kx -> 0) the potential hardly grows with |y|
+// at all: a point level with the face far to its side is not near.  Below 0
+// exactly at the interior points; the tests against kDeepNearness and
+// kDeepPointsNearness see the second term only where |y| > 1.5 b.
 inline double nearness(const egg_shape &sh, double x, double y) {
-    const double L = max2(1.0 + sh.K_over_a * x, 1.0 - sh.K);
-    return x * x * sh.inv_a2 + y * y * sh.inv_b2 * L - 1.0;
+    const double L = max2(1.0 + sh.K_over_a * x, 1.0 - sh.K), y2 = y * y * sh.inv_b2;
+    return max2(x * x * sh.inv_a2 + y2 * L - 1.0, 0.5 * y2 - 1.0);
 }
 
 // Same shape at the same pose (an ellipse also turned by pi, a circle turned
