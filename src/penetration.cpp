@@ -134,7 +134,7 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
             const double v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;  // (no division: the test times v1 v2)
             const double rho1 = curvature_radius_ceiling(s1), rho2 = curvature_radius_ceiling(s2);
             if (rho1 * (G1 * G1) * v2 + rho2 * (G2 * G2) * v1 < -depth * (v1 * v2)) {
-                *out = MtdResult{nc, ns, depth, P1x, P1y, q.x, q.y, out->evaluations, true};
+                *out = MtdResult{nc, ns, depth, P1x, P1y, q.x, q.y, out->evaluations + 2, true};
                 return true;
             }
         }
