@@ -18,6 +18,12 @@ if(BUILD_TESTING)
   add_test(NAME verdict_sweep COMMAND egg_verdicts 400000 12)
 endif()
 
+# Two builds of the library on the same random pairs (bench/ab.c): verdicts,
+# statuses, and overlaps or depths against the reference where they differ.
+add_executable(egg_ab ab.c)
+target_include_directories(egg_ab PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(egg_ab PRIVATE eggcontact_static egg_reference m ${CMAKE_DL_LIBS})  # (the static library places the pairs)
+
 # Mixed high-K pairs against the reference (--check) and for instruction counts.
 add_executable(egg_mixed_high_k mixed_high_k.c)
 target_include_directories(egg_mixed_high_k PRIVATE ${PROJECT_SOURCE_DIR}/tests)
