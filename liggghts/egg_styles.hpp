@@ -188,7 +188,6 @@ public:
     double compute_vector(int n) override;
 
 private:
-    void kick_all(int begin, int end);
     int extensive_[3] = {0, 0, 1};  // which of f_ID[1..3] are extensive
     double density_ = 0.0;  // > 0: masses set to density x area
     double dtv_ = 0.0, dtf_ = 0.0;

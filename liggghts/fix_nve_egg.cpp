@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "atom.h"
 #include "egg_styles.hpp"
@@ -63,34 +64,44 @@ void FixNVEEgg::init()
         }
 }
 
-// Half a step of velocity and spin from the force and torque, for each atom
-// of the group in [begin, end).  (The atom arrays are read once per loop, not through atom-> at every
-// atom, which the compiler cannot hoist: the fix took 19% of a demo gas
-// run's instructions that way, 9% now.)
-void FixNVEEgg::kick_all(int begin, int end)
-{
-    double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
-    const double *rmass = atom->rmass, *ipm = inertia_per_mass_.data();
-    const int *type = atom->type, *mask = atom->mask;
-    const double dtf = dtf_;
-    for (int i = begin; i < end; i++) {
-        if (!(mask[i] & groupbit)) continue;
+namespace {
+
+// Half a step of velocity and spin from the force and torque of an atom,
+// with the atom arrays read once per loop: through atom-> at every atom
+// (which the compiler cannot hoist) the fix took 19% of a demo gas run's
+// instructions, 9% this way.
+struct HalfKick {
+    double **v, **f, **omega, **torque;
+    const double *rmass, *inertia_per_mass;  // (J / A by type - 1)
+    const int *type;
+    double dtf;
+
+    void operator()(int i) const
+    {
         const double dtfm = dtf / rmass[i];
         v[i][0] += dtfm * f[i][0];
         v[i][1] += dtfm * f[i][1];
-        omega[i][2] += dtfm / ipm[type[i] - 1] * torque[i][2];
+        omega[i][2] += dtfm / inertia_per_mass[type[i] - 1] * torque[i][2];
     }
+};
+
+HalfKick half_kick(const Atom *atom, double dtf, const std::vector<double> &inertia_per_mass)
+{
+    return HalfKick{atom->v, atom->f, atom->omega, atom->torque, atom->rmass, inertia_per_mass.data(), atom->type, dtf};
 }
+
+}  // namespace
 
 void FixNVEEgg::initial_integrate(int)
 {
-    kick_all(0, atom->nlocal);
+    const HalfKick kick = half_kick(atom, dtf_, inertia_per_mass_);
     double **x = atom->x, **v = atom->v, **omega = atom->omega;
     double *theta = pair_->theta();
     const int *mask = atom->mask;
     const double dtv = dtv_;
     for (int i = 0; i < atom->nlocal; i++) {
         if (!(mask[i] & groupbit)) continue;
+        kick(i);
         x[i][0] += dtv * v[i][0];
         x[i][1] += dtv * v[i][1];
         // kept in [-pi, pi]: an angle that grows loses its last digits
@@ -103,7 +114,10 @@ void FixNVEEgg::initial_integrate(int)
 
 void FixNVEEgg::final_integrate()
 {
-    kick_all(0, atom->nlocal);
+    const HalfKick kick = half_kick(atom, dtf_, inertia_per_mass_);
+    const int *mask = atom->mask;
+    for (int i = 0; i < atom->nlocal; i++)
+        if (mask[i] & groupbit) kick(i);
 }
 
 }  // namespace egg_host
