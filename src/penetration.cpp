@@ -6,9 +6,16 @@
 //   s'(phi) = n'.(P1 - P2),   s''(phi) = rho1 + rho2 - s
 // (rho: the radii of curvature at the support points).  The depth is the
 // global minimum of s, positive exactly when the eggs overlap (the
-// separating-axis theorem; eggs are convex).  The search, from 8 boundary
-// samples of each egg spread in normal angle (Rim), in phases (newton_mtd):
-//  1. light_fan, every pair: s at the normals of one egg's samples (Fan),
+// separating-axis theorem; eggs are convex).  The search, in phases
+// (newton_mtd):
+//  0. centre_line_descent, every pair: the joint Newton from the line of
+//     centres.  A separating direction, or a minimum below the sum of the
+//     eggs' curvature floors (the only valley there: docs/definitions.md,
+//     "One valley below the curvature floor"), settles the pair: most near
+//     misses and light pairs end here, before any sample is made.  The
+//     rest go on from 8 boundary samples of each egg spread in normal
+//     angle (Rim), its minimum a candidate:
+//  1. light_fan: s at the normals of one egg's samples (Fan),
 //     that egg's support point exact, the other's its best sample; from the
 //     lowest, Newton on (phi, t1, t2) together (joint_mtd; where it gives
 //     up, the nested search nested_mtd).  A minimum below the sum of the
@@ -497,10 +504,12 @@ struct MtdSearch {
     MtdResult r;
     int evaluations;
 
-    MtdSearch(const egg_shape &a, const egg_shape &b, const Frame &T12, const Settings &st)
-        : s1(a), s2(b), T(T12), set(st), r1(a), r2(b), r{}, evaluations(0) {
+    // (from phase 0's descent, when it found a minimum: a candidate, and its evaluations)
+    MtdSearch(const egg_shape &a, const egg_shape &b, const Frame &T12, const Settings &st, const MtdResult &first,
+              bool found)
+        : s1(a), s2(b), T(T12), set(st), r1(a), r2(b), r(found ? first : MtdResult{}), evaluations(first.evaluations) {
         r1.move(T);
-        r.depth = HUGE_VAL;
+        if (!found) r.depth = HUGE_VAL;
     }
     // a descent from a sample: the joint search, or where it gives up the nested one
     void descend(const Sample &m) {
@@ -633,9 +642,34 @@ void flat_face_starts(MtdSearch &q) {
     }
 }
 
+// Phase 0: the joint search from the line of centres, each egg's start
+// where an ellipse of its radii has its support point (no rim yet).  It
+// settles the pair, as phase 1's first descent does, at a separating
+// direction (a near miss) or at a minimum below the sum of the curvature
+// floors (a light depth); either holds whatever the start.  Otherwise its
+// minimum, if it found one, is a candidate for the phases.  (false: not
+// settled; *found: r is a minimum.)
+bool centre_line_descent(const egg_shape &s1, const egg_shape &s2, const Frame &T, const Settings &set,
+                         MtdResult *r, bool *found) {
+    r->evaluations = 0;
+    *found = false;
+    const double d = T.ox * T.ox + T.oy * T.oy;
+    if (!(d > 0.0)) return false;  // (coincident centres: no line; a deep pair)
+    const double inv = -1.0 / std::sqrt(d), nc = T.ox * inv, ns = T.oy * inv;  // from egg 1 to egg 2 (egg 1 at T's offset)
+    double c1, sn1, c2, sn2;
+    unit(s1.a * (T.r00 * nc + T.r10 * ns), s1.b * (T.r01 * nc + T.r11 * ns), &c1, &sn1);  // egg 1's along n
+    unit(-s2.a * nc, -s2.b * ns, &c2, &sn2);                                              // egg 2's along -n
+    *found = joint_mtd(s1, s2, T, nc, ns, c1, sn1, c2, sn2, set, r);
+    if (!*found) return false;
+    return !(r->depth > 0.0) || r->depth < curvature_radius_floor(s1) + curvature_radius_floor(s2);
+}
+
 MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const PairKind &kind,
                      const Settings &set) {
-    MtdSearch q(s1, s2, T, set);
+    MtdResult first;
+    bool found;
+    if (centre_line_descent(s1, s2, T, set, &first, &found)) return first;
+    MtdSearch q(s1, s2, T, set, first, found);
     const bool from1 = q.r1.rho_max >= q.r2.rho_max;
     Sample start{};
     const Left left = light_fan(q, from1, &start);
