@@ -37,7 +37,8 @@ module eggcontact
     real(c_double) :: a, b, K
     real(c_double) :: K_over_a, inv_a2, inv_b2, xc, rbound, rmax, rcheck, aspect
     integer(c_int) :: kind, check
-    real(c_double) :: reserved(4)
+    real(c_double) :: rcurv_min
+    real(c_double) :: reserved(3)
   end type egg_shape
 
   type, bind(C), public :: egg_pose

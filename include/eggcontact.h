@@ -69,8 +69,9 @@ typedef struct egg_shape {
     double rcheck;       /* rbound widened by 5e-13 (the rounding of distances) */
     double aspect;       /* max(a/b, b/a) */
     int kind;            /* EGG_KIND_CIRCLE, EGG_KIND_ELLIPSE or EGG_KIND_EGG */
-    unsigned int check;  /* fingerprint of the fields above */
-    double reserved[4];  /* room to grow without breaking the ABI; zero */
+    unsigned int check;  /* fingerprint of the fields above and of rcurv_min */
+    double rcurv_min;    /* smallest radius of curvature, 1% under (docs/definitions.md, "Curvature floor") */
+    double reserved[3];  /* room to grow without breaking the ABI; zero */
 } egg_shape;
 
 /* Pose of a particle: global position of its MASS CENTRE and the angle (rad,

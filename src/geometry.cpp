@@ -4,6 +4,8 @@
 
 namespace egg {
 
+constexpr int kCurvatureSamples = 16, kCurvatureIterations = 30;
+
 int fill_shape(egg_shape *sh, double a, double b, double K) {
     // !(x >= lo) also catches NaN.  The range (README, "The range"): what a
     // scene can need; no query carries a special case for shapes beyond it.
@@ -27,6 +29,11 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     // Two such radii sum to at least (r1 + r2)(1 + 5e-13): the pre-check's
     // margin for the rounding of the distance and the radii.
     s.rcheck = s.rbound * (1.0 + 5e-13);
+    // The depth search's curvature floor (docs/definitions.md): an
+    // ellipse's min(a, b)^2 / max(a, b); an egg's sampled, 1% under (the
+    // sampler's error, measured against a reference, is below 2e-5 of it).
+    const double lo = min2(a, b), hi = max2(a, b);
+    s.rcurv_min = s.kind == EGG_KIND_EGG ? 0.99 * min_curvature_radius(s, kCurvatureSamples, kCurvatureIterations) : lo * (lo / hi);
     s.check = shape_fingerprint(s);
     *sh = s;
     return EGG_OK;

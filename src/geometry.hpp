@@ -101,16 +101,8 @@ inline double curvature_radius(const CurvePoint &p) {
 inline double curvature_radius(const egg_shape &S, double c, double s) { return curvature_radius(curve_point(S, c, s)); }
 
 // A floor under the boundary's radius of curvature (docs/definitions.md,
-// "Curvature floor"): the egg is the egg a = b = 1 of the same K stretched
-// by diag(a, b), which multiplies a radius of curvature by at least
-// min(a, b)^3 / (a b); that egg's radii are at least (2/3) sqrt(1 - K)
-// (tests/test_internals.cpp; they tend to sqrt((1 - K) / 2) as K -> 1).
-// Exact for an ellipse.
-inline double curvature_radius_floor(const egg_shape &S) {
-    const double lo = min2(S.a, S.b), hi = max2(S.a, S.b);
-    const double unit = S.kind == EGG_KIND_EGG ? (2.0 / 3.0) * std::sqrt(1.0 - S.K) : 1.0;
-    return unit * lo * (lo / hi);
-}
+// "Curvature floor"): egg_shape_init's rcurv_min.
+inline double curvature_radius_floor(const egg_shape &S) { return S.rcurv_min; }
 
 // A ceiling over it: that egg's largest radius is the blunt tip's, 1 / (1 -
 // K) (tests/test_internals.cpp), and the stretch multiplies a radius by at
@@ -140,7 +132,8 @@ inline std::uint64_t bits_of(double x) {
 inline unsigned int shape_fingerprint(const egg_shape &sh) {
     const std::uint64_t h = bits_of(sh.a) * 0x9e3779b97f4a7c15ull ^ bits_of(sh.b) * 0xc2b2ae3d27d4eb4full ^
                             bits_of(sh.K) * 0x165667b19e3779f9ull ^ bits_of(sh.xc) * 0xd6e8feb86659fd93ull ^
-                            bits_of(sh.rcheck) * 0xff51afd7ed558ccdull ^ static_cast<std::uint64_t>(sh.kind);
+                            bits_of(sh.rcheck) * 0xff51afd7ed558ccdull ^ bits_of(sh.rcurv_min) * 0xc4ceb9fe1a85ec53ull ^
+                            static_cast<std::uint64_t>(sh.kind);
     return static_cast<unsigned int>(h >> 32) ^ static_cast<unsigned int>(h) ^ 0x2545f491u;
 }
 
@@ -153,6 +146,10 @@ double mass_centre(double a, double K);
 
 // Largest distance from the mass centre to the boundary.
 double bounding_radius(const egg_shape &sh);
+
+// The egg's smallest radius of curvature, from `samples` samples of the
+// boundary and golden sections of `iterations` steps (metrics.cpp).
+double min_curvature_radius(const egg_shape &sh, int samples, int iterations);
 
 // The paper's widest point: xm = -K a / (1 + sqrt(1 - K^2)) (no cancellation
 // at small K) and bmax = b sqrt(2 / (1 + sqrt(1 - K^2))) (docs/definitions.md).

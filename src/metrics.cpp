@@ -294,32 +294,6 @@ double inscribed_radius(const egg_shape &sh) {
     return std::sqrt(-golden_min(neg_dist2, -sh.a, sh.a, 60));
 }
 
-// Smallest radius of curvature: the boundary sampled by s in [0, 2]
-// (t = s pi/2 on the pointed half, xi = (2 - s) xi_max on the blunt half,
-// so the flat face's corners are sampled at every K), every sampled local
-// minimum (ends included) refined by golden section.
-double min_curvature_radius(const egg_shape &sh) {
-    const BluntMap m = blunt_map(sh.K);
-    auto rho = [&](double s) {
-        if (s <= 1.0) return curvature_radius(pointed_curve(sh, 0.5 * kPi * s));
-        const BluntPoint b = blunt_point(m, (2.0 - s) * m.xi_max);
-        return curvature_radius(egg_curve_point(sh, b.c, b.s, b.e));
-    };
-    constexpr int kSamples = 128;
-    constexpr double h = 2.0 / kSamples;
-    double best = rho(0.0), f2 = best, f1 = rho(h);  // f2 = rho(s_{i-2}), f1 = rho(s_{i-1})
-    if (f2 <= f1) best = min2(best, golden_min(rho, 0.0, h, 40));
-    for (int i = 2; i <= kSamples; ++i) {
-        const double f0 = rho(i * h);
-        if (f1 <= f2 && f1 <= f0) best = min2(best, golden_min(rho, (i - 2) * h, i * h, 40));
-        best = min2(best, f0);
-        f2 = f1;
-        f1 = f0;
-    }
-    if (f1 <= f2) best = min2(best, golden_min(rho, 2.0 - h, 2.0, 40));
-    return best;
-}
-
 // K^2, 1 - K^2 and its logarithm, each to full precision as K -> 1.
 struct Argument {
     double z, w, log_w;
@@ -327,6 +301,31 @@ struct Argument {
 Argument argument(double K) { return Argument{K * K, (1.0 - K) * (1.0 + K), std::log1p(-K) + std::log1p(K)}; }
 
 }  // namespace
+
+// Smallest radius of curvature: the boundary sampled by s in [0, 2]
+// (t = s pi/2 on the pointed half, xi = (2 - s) xi_max on the blunt half,
+// so the flat face's corners are sampled at every K), every sampled local
+// minimum (ends included) refined by golden section.
+double min_curvature_radius(const egg_shape &sh, int samples, int iterations) {
+    const BluntMap m = blunt_map(sh.K);
+    auto rho = [&](double s) {
+        if (s <= 1.0) return curvature_radius(pointed_curve(sh, 0.5 * kPi * s));
+        const BluntPoint b = blunt_point(m, (2.0 - s) * m.xi_max);
+        return curvature_radius(egg_curve_point(sh, b.c, b.s, b.e));
+    };
+    const double h = 2.0 / samples;
+    double best = rho(0.0), f2 = best, f1 = rho(h);  // f2 = rho(s_{i-2}), f1 = rho(s_{i-1})
+    if (f2 <= f1) best = min2(best, golden_min(rho, 0.0, h, iterations));
+    for (int i = 2; i <= samples; ++i) {
+        const double f0 = rho(i * h);
+        if (f1 <= f2 && f1 <= f0) best = min2(best, golden_min(rho, (i - 2) * h, i * h, iterations));
+        best = min2(best, f0);
+        f2 = f1;
+        f1 = f0;
+    }
+    if (f1 <= f2) best = min2(best, golden_min(rho, 2.0 - h, 2.0, iterations));
+    return best;
+}
 
 double mass_centre(double a, double K) {
     if (K == 0.0) return 0.0;
@@ -382,7 +381,7 @@ int fill_metrics(const egg_shape &sh, egg_metrics *m) {
         // smallest curvature radius min(a,b)^2/max(a,b), inscribed radius min(a,b)
         r.roundness = min2(sh.a, sh.b) / max2(sh.a, sh.b);
     } else {
-        r.roundness = min_curvature_radius(sh) / inscribed_radius(sh);
+        r.roundness = min_curvature_radius(sh, 128, 40) / inscribed_radius(sh);
     }
     r.bmax = widest_halfwidth(sh.b, sh.K);
     r.xm = widest_x(sh.a, sh.K);

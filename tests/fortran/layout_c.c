@@ -16,7 +16,7 @@ int egg_test_c_layout(int *out, int max) {
     PUT(offsetof(egg_shape, K_over_a)); PUT(offsetof(egg_shape, inv_a2)); PUT(offsetof(egg_shape, inv_b2));
     PUT(offsetof(egg_shape, xc)); PUT(offsetof(egg_shape, rbound)); PUT(offsetof(egg_shape, rmax));
     PUT(offsetof(egg_shape, rcheck)); PUT(offsetof(egg_shape, aspect)); PUT(offsetof(egg_shape, kind));
-    PUT(offsetof(egg_shape, check)); PUT(offsetof(egg_shape, reserved));
+    PUT(offsetof(egg_shape, check)); PUT(offsetof(egg_shape, rcurv_min)); PUT(offsetof(egg_shape, reserved));
     PUT(sizeof(egg_pose));
     PUT(offsetof(egg_pose, x)); PUT(offsetof(egg_pose, y)); PUT(offsetof(egg_pose, theta));
     PUT(sizeof(egg_options));

@@ -30,7 +30,7 @@ program test_fortran_layout
   call put(off(c_loc(s%rbound), c_loc(s))); call put(off(c_loc(s%rmax), c_loc(s)))
   call put(off(c_loc(s%rcheck), c_loc(s))); call put(off(c_loc(s%aspect), c_loc(s)))
   call put(off(c_loc(s%kind), c_loc(s))); call put(off(c_loc(s%check), c_loc(s)))
-  call put(off(c_loc(s%reserved), c_loc(s)))
+  call put(off(c_loc(s%rcurv_min), c_loc(s))); call put(off(c_loc(s%reserved), c_loc(s)))
   call put(int(c_sizeof(q)))
   call put(off(c_loc(q%x), c_loc(q))); call put(off(c_loc(q%y), c_loc(q))); call put(off(c_loc(q%theta), c_loc(q)))
   call put(int(c_sizeof(o)))
