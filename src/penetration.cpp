@@ -642,6 +642,27 @@ void flat_face_starts(MtdSearch &q) {
     }
 }
 
+// Phase 0's start: the line of the centres, each egg's support point where
+// an ellipse of its radii has it.
+struct CentreLine {
+    double nc, ns, c1, sn1, c2, sn2;
+};
+// (false: coincident centres, no line; a deep pair)
+bool centre_line_start(const egg_shape &s1, const egg_shape &s2, const Frame &T, CentreLine *st) {
+    if (T.ox == 0.0 && T.oy == 0.0) return false;
+    // from egg 1 to egg 2 (egg 1 at T's offset), scaled first: an offset
+    // of 1e-160, whose square is subnormal, still gives a unit vector
+    unit_scaled(-T.ox, -T.oy, &st->nc, &st->ns);
+    const double nc = st->nc, ns = st->ns;
+    unit(s1.a * (T.r00 * nc + T.r10 * ns), s1.b * (T.r01 * nc + T.r11 * ns), &st->c1, &st->sn1);  // egg 1's along n
+    unit(-s2.a * nc, -s2.b * ns, &st->c2, &st->sn2);                                              // egg 2's along -n
+    return true;
+}
+// Phase 0 settles the pair at this depth of its minimum.
+inline bool settles(const egg_shape &s1, const egg_shape &s2, double depth) {
+    return !(depth > 0.0) || depth < curvature_radius_floor(s1) + curvature_radius_floor(s2);
+}
+
 // Phase 0: the joint search from the line of centres, each egg's start
 // where an ellipse of its radii has its support point (no rim yet).  It
 // settles the pair, as phase 1's first descent does, at a separating
@@ -653,15 +674,10 @@ bool centre_line_descent(const egg_shape &s1, const egg_shape &s2, const Frame &
                          MtdResult *r, bool *found) {
     r->evaluations = 0;
     *found = false;
-    const double d = T.ox * T.ox + T.oy * T.oy;
-    if (!(d > 0.0)) return false;  // (coincident centres: no line; a deep pair)
-    const double inv = -1.0 / std::sqrt(d), nc = T.ox * inv, ns = T.oy * inv;  // from egg 1 to egg 2 (egg 1 at T's offset)
-    double c1, sn1, c2, sn2;
-    unit(s1.a * (T.r00 * nc + T.r10 * ns), s1.b * (T.r01 * nc + T.r11 * ns), &c1, &sn1);  // egg 1's along n
-    unit(-s2.a * nc, -s2.b * ns, &c2, &sn2);                                              // egg 2's along -n
-    *found = joint_mtd(s1, s2, T, nc, ns, c1, sn1, c2, sn2, set, r);
-    if (!*found) return false;
-    return !(r->depth > 0.0) || r->depth < curvature_radius_floor(s1) + curvature_radius_floor(s2);
+    CentreLine st;
+    if (!centre_line_start(s1, s2, T, &st)) return false;
+    *found = joint_mtd(s1, s2, T, st.nc, st.ns, st.c1, st.sn1, st.c2, st.sn2, set, r);
+    return *found && settles(s1, s2, r->depth);
 }
 
 MtdResult newton_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, const PairKind &kind,

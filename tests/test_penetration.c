@@ -367,6 +367,33 @@ static void test_unconverged_but_apart(void **state) {
     }
 }
 
+/* After the fuzzer's pair: a circle of radius 1e-47 at the centre of a
+   nearly round egg 1.7e24 across (K = 1.8e-307), the centres 2.6e-160
+   apart, whose square is subnormal.  The first descent's line of the
+   centres is scaled before it is made a unit vector: taken from the
+   square, the normal was 1.3e-5 short of unit.  The batch gives the same. */
+static void test_nearly_coincident_centres(void **state) {
+    egg_shape s[2];
+    const egg_pose q[2] = {{7.5888483201215469e-321, -2.5607743671313824e-160, 5.1359576438196352e-317},
+                           {7.1203058807811228e-304, 4.2439915819305446e-313, 0.0}};
+    const int shape_of[2] = {0, 1};
+    const egg_pair pr = {0, 1};
+    egg_contact d, bc[1];
+    int which[1], nc = -1;
+    (void)state;
+    assert_int_equal(egg_shape_init(&s[0], 1e-47, 1e-47, 0.0), EGG_OK);
+    assert_int_equal(egg_shape_init(&s[1], 1.7154378963428788e24, 1.7154378963428788e24, 1.7800590868057611e-307),
+                     EGG_OK);
+    assert_int_equal(egg_penetration_query(&s[0], &q[0], &s[1], &q[1], NULL, &d), EGG_OK);
+    assert_int_equal(d.touching, 1);
+    assert_true(fabs(hypot(d.normal[0], d.normal[1]) - 1.0) < 1e-15);
+    assert_true(fabs(d.overlap - 1.7154378963428788e24) < 1e-12 * 1.7154378963428788e24);
+    assert_int_equal(egg_batch_contacts(2, s, 2, shape_of, q, &pr, 1, EGG_LEVEL_DEPTH, NULL, 1, which, bc, 1, &nc,
+                                        NULL), EGG_OK);
+    assert_int_equal(nc, 1);
+    assert_memory_equal(&bc[0], &d, sizeof d);
+}
+
 static void test_bad_input(void **state) {
     egg_shape s, unmade;
     egg_pose q = {0, 0, 0}, qnan = {NAN, 0, 0};
@@ -405,6 +432,7 @@ int main(void) {
         cmocka_unit_test(test_dense_polygons),
         cmocka_unit_test(test_solvers_agree),
         cmocka_unit_test(test_unconverged_but_apart),
+        cmocka_unit_test(test_nearly_coincident_centres),
         cmocka_unit_test(test_shape_grid),
         cmocka_unit_test(test_flat_faces),
         cmocka_unit_test(test_deep_pairs),
