@@ -56,16 +56,6 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
     }
 }
 
-// EGG_LEVEL_DEPTH: the true depth, pair by pair.
-void solve_depth(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set, Chunk &ch) {
-    for (int k = begin; k < end; ++k) {
-        const int slot = k - begin;
-        const egg_pair &p = pairs[k];
-        penetration_query(sc.shapes[sc.shape_of[p.i]], sc.poses[p.i], sc.shapes[sc.shape_of[p.j]], sc.poses[p.j], set,
-                          &ch.out[slot], &ch.rejected[slot]);
-    }
-}
-
 // A pair's frame and class, and its way on: settled (apart), the
 // one-at-a-time query, or the lock-step searches.  (The bounds' axes, exact, are
 // tested first on every pair: cheap next to a search, they settle a fifth
@@ -98,7 +88,7 @@ inline void fill_lane(LaneSearch &L, int l, const egg_shape &A, const egg_shape 
 // The contact of pairs[k], slot k - begin of the chunk.
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                                 Level level, Chunk &ch) {
-    if (level == Level::kDepth) return solve_depth(sc, pairs, begin, end, set, ch);
+    if (level == Level::kDepth) return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected);
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
         ch.out[slot] = egg_contact{};

@@ -30,4 +30,10 @@ struct BatchOut {
 int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,
                    int threads, const BatchOut &out);
 
+// EGG_LEVEL_DEPTH for pairs [begin, end): out[k - begin] and rejected[k -
+// begin] as penetration_query gives them, to the bit; phase 0 in lock-step
+// (penetration.cpp).
+void penetration_chunk(const Scene &scene, const egg_pair *pairs, int begin, int end, const Settings &set,
+                       egg_contact *out, bool *rejected);
+
 }  // namespace egg

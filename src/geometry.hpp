@@ -48,11 +48,11 @@ struct HalfWidthT {
 };
 using HalfWidth = HalfWidthT<double>;
 
-template <class T>
+template <class T, class Scale>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline HalfWidthT<T> egg_half_width(T K, T q, T c, T s, T e, double scale) {
+inline HalfWidthT<T> egg_half_width(T K, T q, T c, T s, T e, Scale scale) {
     // On the curve D >= 1 - K; the clamp keeps a (c, s) that rounding moved
     // off the unit circle from reaching sqrt of a negative number.
     const T D = max2(q + K * e, q);

@@ -12,7 +12,8 @@
 //     centres.  A separating direction, or a minimum below the sum of the
 //     eggs' curvature floors (the only valley there: docs/definitions.md,
 //     "One valley below the curvature floor"), settles the pair: most near
-//     misses and light pairs end here, before any sample is made.  The
+//     misses and light pairs end here, before any sample is made (in the
+//     batch, 8 pairs at a time in lock-step: penetration_chunk).  The
 //     rest go on from 8 boundary samples of each egg spread in normal
 //     angle (Rim), its minimum a candidate:
 //  1. light_fan: s at the normals of one egg's samples (Fan),
@@ -33,7 +34,9 @@
 // ghost zone enters.
 #include "query.hpp"
 
+#include "batch.hpp"
 #include "gsl_solver.hpp"
+#include "lanes.hpp"
 #include "support.hpp"
 
 #include <cmath>
@@ -819,6 +822,218 @@ EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, con
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                       const Settings &set, egg_contact *out, bool *circles_apart) {
     return penetration_impl(s1, q1, s2, q2, set, out, circles_apart);
+}
+
+// ---- phase 0 in lock-step, for the batch ------------------------------------
+//
+// kDepthLanes pairs' centre-line descents advanced together, one joint
+// Newton step per lane and round, every decision a lane mask (lanes.hpp):
+// joint_mtd's operations in the same order, so that each lane gives the
+// bits of the one-at-a-time query (ellipses and circles as eggs with K = 0,
+// the same values: lockstep.hpp).  One pair's steps wait on their divisions
+// and square roots; other pairs' steps fill that wait.  A pair that phase 0
+// does not settle goes through the one-at-a-time query.
+namespace {
+
+constexpr int kDepthLanes = 8, kDepthGroups = kDepthLanes / kWidth;
+
+// Lane states.
+constexpr double kDescending = 0.0;
+constexpr double kApart = 1.0;      // the near-miss stop: the result is written
+constexpr double kConverged = 2.0;  // the last step's points still to compute
+constexpr double kGivenUp = 3.0;    // joint_mtd's false: the one-at-a-time query
+
+struct LaneCurve {
+    Vd x, y, dx, dy, ddx, ddy;
+};
+// egg_curve_point with e = 1 + cos t, lane by lane
+inline LaneCurve lane_curve_point(Vd a, Vd b, Vd K, Vd q, Vd c, Vd s) {
+    const HalfWidthT<Vd> h = egg_half_width(K, q, c, s, 1.0 + c, b);
+    return LaneCurve{a * c, h.u, -a * s, h.u1, -(a * c), h.u2};
+}
+
+struct DepthLanes {
+    // per lane: the shapes, egg 1's frame into egg 2's, the curvature ceilings
+    Vd a1[kDepthGroups], b1[kDepthGroups], K1[kDepthGroups], q1[kDepthGroups];
+    Vd a2[kDepthGroups], b2[kDepthGroups], K2[kDepthGroups], q2[kDepthGroups];
+    Vd r00[kDepthGroups], r01[kDepthGroups], r10[kDepthGroups], r11[kDepthGroups], ox[kDepthGroups], oy[kDepthGroups];
+    Vd rho1[kDepthGroups], rho2[kDepthGroups];
+    // the descent, and the result of a lane that ended (egg 2's frame)
+    Vd nc[kDepthGroups], ns[kDepthGroups], c1[kDepthGroups], sn1[kDepthGroups], c2[kDepthGroups], sn2[kDepthGroups];
+    Vd last[kDepthGroups], evals[kDepthGroups], state[kDepthGroups];
+    Vd depth[kDepthGroups], P1x[kDepthGroups], P1y[kDepthGroups], P2x[kDepthGroups], P2y[kDepthGroups];
+
+    static double &at(Vd *v, int l) { return reinterpret_cast<double *>(v)[l]; }
+    static double at(const Vd *v, int l) { return reinterpret_cast<const double *>(v)[l]; }
+    void fill(int l, const egg_shape &s1, const egg_shape &s2, const Frame &T, const CentreLine &st) {
+        at(a1, l) = s1.a; at(b1, l) = s1.b; at(K1, l) = s1.K; at(q1, l) = 1.0 - s1.K;
+        at(a2, l) = s2.a; at(b2, l) = s2.b; at(K2, l) = s2.K; at(q2, l) = 1.0 - s2.K;
+        at(r00, l) = T.r00; at(r01, l) = T.r01; at(r10, l) = T.r10; at(r11, l) = T.r11; at(ox, l) = T.ox; at(oy, l) = T.oy;
+        at(rho1, l) = curvature_radius_ceiling(s1);
+        at(rho2, l) = curvature_radius_ceiling(s2);
+        at(nc, l) = st.nc; at(ns, l) = st.ns; at(c1, l) = st.c1; at(sn1, l) = st.sn1; at(c2, l) = st.c2; at(sn2, l) = st.sn2;
+        at(last, l) = 0.0;
+        at(evals, l) = 0.0;
+        at(state, l) = kDescending;
+    }
+    // lanes [n, kDepthLanes) repeat lane 0 (valid numbers; depth_lanes_run idles them)
+    void pad(int n) {
+        Vd *const fields[] = {a1, b1, K1, q1, a2, b2, K2, q2, r00, r01, r10, r11, ox, oy, rho1, rho2,
+                              nc, ns, c1, sn1, c2, sn2, last, evals, state};
+        for (Vd *f : fields)
+            for (int l = n; l < kDepthLanes; ++l) at(f, l) = at(f, 0);
+    }
+};
+
+// joint_mtd's loop over lanes [0, n) (the rest idle)
+EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
+    const Vd lane0 = {0.0, 1.0, 2.0, 3.0};
+    for (int v = 0; v < kDepthGroups; ++v) {
+        const Vm used = lane0 + static_cast<double>(v * kWidth) < static_cast<double>(n);
+        L.state[v] = select(used, L.state[v], splat(kGivenUp));
+    }
+    const int iterations = set.max_iter < 30 ? set.max_iter : 30;
+    const double tol = set.tol;
+    bool any = true;
+    for (int it = 0; it < iterations && any; ++it) {
+        any = false;
+        for (int v = 0; v < kDepthGroups; ++v) {
+            const Vm active = L.state[v] == kDescending;
+            if (!any_lane(active)) continue;
+            const Vd nc = L.nc[v], ns = L.ns[v];
+            const LaneCurve p = lane_curve_point(L.a1[v], L.b1[v], L.K1[v], L.q1[v], L.c1[v], L.sn1[v]);
+            const LaneCurve q = lane_curve_point(L.a2[v], L.b2[v], L.K2[v], L.q2[v], L.c2[v], L.sn2[v]);
+            const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
+            const Vd vx = -uy, vy = ux;
+            const Vd G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
+            const Vd G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
+            const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
+            const Vd Dx = P1x - q.x, Dy = P1y - q.y;
+            const Vd depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
+            const Vd v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
+            const Vm apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)),
+                                    L.rho1[v] * (G1 * G1) * v2 + L.rho2[v] * (G2 * G2) * v1 < -depth * (v1 * v2));
+            const Vd B1 = M1, B2 = -M2;
+            const Vd S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
+            Vd dphi = (-G3 + B1 * G1 / H1 + B2 * G2 / H2) / S2;
+            Vd dt1 = (-G1 - M1 * dphi) / H1, dt2 = (-G2 - M2 * dphi) / H2;
+            const Vd longest = max2(abs_of(dphi) / 0.2, max2(abs_of(dt1), abs_of(dt2)) / 0.4);
+            const Vm model = all_of(all_of(H1 < 0.0, H2 > 0.0), all_of(S2 > 0.0, longest < 1e3));
+            const Vm shorten = longest > 1.0;
+            dphi = select(shorten, dphi / longest, dphi);
+            dt1 = select(shorten, dt1 / longest, dt1);
+            dt2 = select(shorten, dt2 / longest, dt2);
+            Vd ncn = nc, nsn = ns, c1n = L.c1[v], sn1n = L.sn1[v], c2n = L.c2[v], sn2n = L.sn2[v];
+            rotate(&ncn, &nsn, dphi);
+            rotate(&c1n, &sn1n, dt1);
+            rotate(&c2n, &sn2n, dt2);
+            const Vd step = max2(abs_of(dphi), max2(abs_of(dt1), abs_of(dt2))), last = L.last[v];
+            const Vm quadratic = step < 0.1 * last;
+            const Vm converged = any_of(step < tol, all_of(quadratic, step * step * step < 1e-3 * tol * last * last));
+            const Vm stop = all_of(active, apart), move = all_of(all_of(active, not_of(apart)), model);
+            const Vm given_up = all_of(all_of(active, not_of(apart)), not_of(model));
+            L.depth[v] = select(stop, depth, L.depth[v]);
+            L.P1x[v] = select(stop, P1x, L.P1x[v]);
+            L.P1y[v] = select(stop, P1y, L.P1y[v]);
+            L.P2x[v] = select(stop, q.x, L.P2x[v]);
+            L.P2y[v] = select(stop, q.y, L.P2y[v]);
+            L.nc[v] = select(move, ncn, nc);
+            L.ns[v] = select(move, nsn, ns);
+            L.c1[v] = select(move, c1n, L.c1[v]);
+            L.sn1[v] = select(move, sn1n, L.sn1[v]);
+            L.c2[v] = select(move, c2n, L.c2[v]);
+            L.sn2[v] = select(move, sn2n, L.sn2[v]);
+            L.evals[v] = select(any_of(stop, move), L.evals[v] + 2.0, L.evals[v]);
+            L.last[v] = select(move, select(longest <= 1.0, step, splat(0.0)), last);
+            L.state[v] = select(stop, splat(kApart),
+                                select(given_up, splat(kGivenUp),
+                                       select(all_of(move, converged), splat(kConverged), L.state[v])));
+            any = any || any_lane(L.state[v] == kDescending);
+        }
+    }
+    // the converged lanes' points, where the last step lands; the rest give up
+    for (int v = 0; v < kDepthGroups; ++v) {
+        const Vm done = L.state[v] == kConverged;
+        L.state[v] = select(L.state[v] == kDescending, splat(kGivenUp), L.state[v]);
+        if (!any_lane(done)) continue;
+        const LaneCurve p = lane_curve_point(L.a1[v], L.b1[v], L.K1[v], L.q1[v], L.c1[v], L.sn1[v]);
+        const LaneCurve q = lane_curve_point(L.a2[v], L.b2[v], L.K2[v], L.q2[v], L.c2[v], L.sn2[v]);
+        const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
+        L.P1x[v] = select(done, P1x, L.P1x[v]);
+        L.P1y[v] = select(done, P1y, L.P1y[v]);
+        L.P2x[v] = select(done, q.x, L.P2x[v]);
+        L.P2y[v] = select(done, q.y, L.P2y[v]);
+        L.depth[v] = select(done, L.nc[v] * (P1x - q.x) + L.ns[v] * (P1y - q.y), L.depth[v]);
+    }
+}
+
+// The chunk, cloned as the pair query is (query.hpp), and internal for the
+// same reason: the clones' dispatcher stays out of the symbols.
+EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
+                               egg_contact *out, bool *rejected) {
+    auto one_at_a_time = [&](int k) {
+        const egg_pair &p = pairs[k];
+        penetration_query(sc.shapes[sc.shape_of[p.i]], sc.poses[p.i], sc.shapes[sc.shape_of[p.j]], sc.poses[p.j], set,
+                          &out[k - begin], &rejected[k - begin]);
+    };
+    if (set.solver != EGG_SOLVER_NEWTON) {
+        for (int k = begin; k < end; ++k) one_at_a_time(k);
+        return;
+    }
+    DepthLanes L;
+    PairFrame frames[kDepthLanes];
+    int which[kDepthLanes], n = 0;
+    // the lanes' results, as penetration_impl writes them
+    auto flush = [&]() {
+        L.pad(n);
+        depth_lanes_run(L, n, set);
+        for (int l = 0; l < n; ++l) {
+            const egg_pair &p = pairs[which[l]];
+            const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
+            const double depth = DepthLanes::at(L.depth, l), state = DepthLanes::at(L.state, l);
+            if (state == kGivenUp || !settles(s1, s2, depth)) {
+                one_at_a_time(which[l]);
+                continue;
+            }
+            egg_contact &c = out[which[l] - begin];
+            c.status = EGG_OK;
+            c.iterations = static_cast<int>(DepthLanes::at(L.evals, l));
+            if (!(depth > 0.0)) continue;  // a separating direction: apart
+            c.touching = 1;
+            c.overlap = depth;
+            write_points(s2, sc.poses[p.j], frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l),
+                         DepthLanes::at(L.P1x, l), DepthLanes::at(L.P1y, l), DepthLanes::at(L.P2x, l),
+                         DepthLanes::at(L.P2y, l), &c);
+        }
+        n = 0;
+    };
+    for (int k = begin; k < end; ++k) {
+        const egg_pair &p = pairs[k];
+        const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
+        out[k - begin] = egg_contact{};
+        PairFrame f;
+        const bool apart = !pair_frame(s1, sc.poses[p.i], s2, sc.poses[p.j], &f);
+        rejected[k - begin] = apart;
+        // (as penetration_impl: apart by the circles or the axes, out stays zero)
+        if (apart || axes_apart(s1, s2, f.T12)) continue;
+        CentreLine st;
+        if (both_circles(s1, s2) || !centre_line_start(s1, s2, f.T12, &st)) {
+            one_at_a_time(k);
+            continue;
+        }
+        L.fill(n, s1, s2, f.T12, st);
+        frames[n] = f;
+        which[n++] = k;
+        if (n == kDepthLanes) flush();
+    }
+    if (n > 0) flush();
+}
+
+}  // namespace
+
+void penetration_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
+                       egg_contact *out, bool *rejected) {
+    chunk_impl(sc, pairs, begin, end, set, out, rejected);
 }
 
 }  // namespace egg

@@ -202,6 +202,7 @@ static void test_batch_equals_pair_by_pair(void **state) {
         check_batch(&sc, p, np, EGG_LEVEL_CONTACT, NULL, 1);
         check_batch(&sc, p, np, EGG_LEVEL_TOUCHING, NULL, 1);
         check_batch(&sc, p, np, EGG_LEVEL_CONTACT, NULL, 3);
+        check_batch(&sc, p, np, EGG_LEVEL_DEPTH, NULL, 1);
         print_message("batch = pair by pair: scene %d, %d candidate pairs\n", (int)i, np);
         free(p);
         scene_free(&sc);
