@@ -665,12 +665,7 @@ EGG_COLD bool gp_tie(const egg_shape &s1, const egg_shape &s2, const Frame &T12,
 
 EGG_INLINE bool frame_of_pair(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                               PairFrame *f) {
-    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
-    if (dx * dx + dy * dy > rs * rs) return false;  // apart (egg_precheck's test): nothing to solve
-    sincos_angle(q1.theta, &f->c1, &f->sn1);
-    sincos_angle(q2.theta, &f->c2, &f->sn2);
-    f->T12 = frame_between(s1, q1, f->c1, f->sn1, s2, q2, f->c2, f->sn2);
-    return true;
+    return frame_from_angles(s1, q1, s2, q2, sincos_angle, sincos_angle, f);
 }
 
 // The pair query; internal, so that its clones' dispatcher (an ifunc, which
