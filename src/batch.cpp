@@ -11,6 +11,7 @@
 #include "batch.hpp"
 
 #include "lockstep.hpp"
+#include "sincos.hpp"
 
 #include <climits>
 #include <cmath>
@@ -62,9 +63,11 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
 // of a gas's near misses.)
 enum class Route { kSettled, kOneAtATime, kLockstep };
 
-Route prepare(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, const Settings &set,
-              Level level, PairWork &w, bool *rejected) {
-    *rejected = !pair_frame(s1, q1, s2, q2, &w.f);
+Route prepare(const Scene &sc, const egg_pair &p, const Settings &set, Level level, AngleMemo &angles, PairWork &w,
+              bool *rejected) {
+    const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
+    const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
+    *rejected = !frame_from_angles(s1, q1, s2, q2, angles.of(p.i), angles.of(p.j), &w.f);
     if (*rejected || axes_apart(s1, s2, w.f.T12)) return Route::kSettled;  // (not touching: out stays zero)
     w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);
     if (!on_common_path(w.c)) return Route::kOneAtATime;
@@ -96,12 +99,11 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
                    level, &ch.out[slot]);
     };
     int n1 = 0;
+    AngleMemo angles;  // (each particle's cos and sin once per chunk)
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
         ch.out[slot] = egg_contact{};
-        const Route route = prepare(sc.shapes[sc.shape_of[pairs[k].i]], sc.poses[pairs[k].i],
-                                    sc.shapes[sc.shape_of[pairs[k].j]], sc.poses[pairs[k].j], set, level,
-                                    ch.work[slot], &ch.rejected[slot]);
+        const Route route = prepare(sc, pairs[k], set, level, angles, ch.work[slot], &ch.rejected[slot]);
         if (route == Route::kOneAtATime) one_at_a_time(slot);
         if (route == Route::kLockstep) ch.list[n1++] = slot;
     }

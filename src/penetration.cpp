@@ -981,24 +981,7 @@ EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin
         for (int k = begin; k < end; ++k) one_at_a_time(k);
         return;
     }
-    // Each particle's cos and sin, once per chunk where it meets several
-    // neighbours: a memo by particle index (sincos_angle's values, so the
-    // same bits as pair_frame's).
-    constexpr int kMemo = 64;  // (a power of 2: slots by a mask)
-    int memo_of[kMemo];
-    double memo_c[kMemo], memo_s[kMemo];
-    for (int m = 0; m < kMemo; ++m) memo_of[m] = -1;
-    auto angle_of = [&](int i) {
-        return [&, i](double theta, double *c, double *s) {
-            const int m = i & (kMemo - 1);
-            if (memo_of[m] != i) {
-                sincos_angle(theta, &memo_c[m], &memo_s[m]);
-                memo_of[m] = i;
-            }
-            *c = memo_c[m];
-            *s = memo_s[m];
-        };
-    };
+    AngleMemo angles;  // (each particle's cos and sin once per chunk)
     DepthLanes L;
     PairFrame frames[kDepthLanes];
     int which[kDepthLanes], n = 0;
@@ -1031,7 +1014,7 @@ EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin
         const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
         out[k - begin] = egg_contact{};
         PairFrame f;
-        const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angle_of(p.i), angle_of(p.j), &f);
+        const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         rejected[k - begin] = apart;
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
         if (apart || axes_apart(s1, s2, f.T12)) continue;

@@ -40,4 +40,28 @@ inline void sincos_angle(double x, double *c, double *s) {
     }
 }
 
+// Each particle's cos and sin for a batch's chunk, where a particle meets
+// several neighbours: a memo by particle index, 64 slots by a mask, on the
+// caller's stack; sincos_angle's values, so the same bits.  of(i) is the
+// angle function of particle i, for frame_from_angles.
+struct AngleMemo {
+    static constexpr int kSlots = 64;
+    int index[kSlots];
+    double c[kSlots], s[kSlots];
+    AngleMemo() {
+        for (int m = 0; m < kSlots; ++m) index[m] = -1;
+    }
+    auto of(int i) {
+        return [this, i](double theta, double *cos_out, double *sin_out) {
+            const int m = i & (kSlots - 1);
+            if (index[m] != i) {
+                sincos_angle(theta, &c[m], &s[m]);
+                index[m] = i;
+            }
+            *cos_out = c[m];
+            *sin_out = s[m];
+        };
+    }
+};
+
 }  // namespace egg
