@@ -31,9 +31,11 @@ int fill_shape(egg_shape *sh, double a, double b, double K) {
     s.rcheck = s.rbound * (1.0 + 5e-13);
     // The depth search's curvature floor (docs/definitions.md): an
     // ellipse's min(a, b)^2 / max(a, b); an egg's sampled, 1% under (the
-    // sampler's error, measured against a reference, is below 2e-5 of it).
+    // sampler's error against the reference, tests/test_internals.cpp,
+    // is below 2e-5 of it).
     const double lo = min2(a, b), hi = max2(a, b);
-    s.rcurv_min = s.kind == EGG_KIND_EGG ? 0.99 * min_curvature_radius(s, kCurvatureSamples, kCurvatureIterations) : lo * (lo / hi);
+    s.rcurv_min = s.kind == EGG_KIND_EGG ? 0.99 * min_curvature_radius(s, kCurvatureSamples, kCurvatureIterations)
+                                         : lo * (lo / hi);
     s.check = shape_fingerprint(s);
     *sh = s;
     return EGG_OK;
