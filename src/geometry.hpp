@@ -33,9 +33,11 @@ inline bool any_of(bool m, bool n) { return m || n; }
 
 // Point of the boundary x = a cos t, y = b sin t / sqrt(1 + K cos t) and its
 // first two derivatives in t, at (c, s) = (cos t, sin t).
-struct CurvePoint {
-    double x, y, dx, dy, ddx, ddy;
+template <class T>
+struct CurvePointT {
+    T x, y, dx, dy, ddx, ddy;
 };
+using CurvePoint = CurvePointT<double>;
 
 // y of the egg's boundary for b = `scale`, u = scale sin t / sqrt(D), and its
 // first two derivatives in t (docs/definitions.md: y' = b N / D^3/2), for K, q = 1 - K,
@@ -62,17 +64,22 @@ inline HalfWidthT<T> egg_half_width(T K, T q, T c, T s, T e, Scale scale) {
     return HalfWidthT<T>{scale * s * rs, scale * N * rs * rD, scale * s * (1.5 * K * N - D * D) * rs * rD * rD};
 }
 
-// The egg's boundary point and its derivatives, e = 1 + cos t as above.
-inline CurvePoint egg_curve_point(const egg_shape &sh, double c, double s, double e) {
-    const HalfWidth h = egg_half_width(sh.K, 1.0 - sh.K, c, s, e, sh.b);
-    CurvePoint p;
-    p.x = sh.a * c;
-    p.dx = -sh.a * s;
+// The egg's boundary point and its derivatives, e = 1 + cos t as above,
+// for a, b, K and q = 1 - K given (also a lane's: the depth's lock-step).
+template <class T>
+inline CurvePointT<T> egg_curve_point_of(T a, T b, T K, T q, T c, T s, T e) {
+    const HalfWidthT<T> h = egg_half_width(K, q, c, s, e, b);
+    CurvePointT<T> p;
+    p.x = a * c;
+    p.dx = -a * s;
     p.ddx = -p.x;
     p.y = h.u;
     p.dy = h.u1;
     p.ddy = h.u2;
     return p;
+}
+inline CurvePoint egg_curve_point(const egg_shape &sh, double c, double s, double e) {
+    return egg_curve_point_of(sh.a, sh.b, sh.K, 1.0 - sh.K, c, s, e);
 }
 
 // IsEgg = false compiles the ellipse (K = 0) without the sqrt and divisions.

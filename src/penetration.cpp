@@ -844,15 +844,6 @@ constexpr double kApart = 1.0;      // the near-miss stop: the result is written
 constexpr double kConverged = 2.0;  // the last step's points still to compute
 constexpr double kGivenUp = 3.0;    // joint_mtd's false: the one-at-a-time query
 
-struct LaneCurve {
-    Vd x, y, dx, dy, ddx, ddy;
-};
-// egg_curve_point with e = 1 + cos t, lane by lane
-inline LaneCurve lane_curve_point(Vd a, Vd b, Vd K, Vd q, Vd c, Vd s) {
-    const HalfWidthT<Vd> h = egg_half_width(K, q, c, s, 1.0 + c, b);
-    return LaneCurve{a * c, h.u, -a * s, h.u1, -(a * c), h.u2};
-}
-
 struct DepthLanes {
     // per lane: the shapes, egg 1's frame into egg 2's, the curvature ceilings
     Vd a1[kDepthGroups], b1[kDepthGroups], K1[kDepthGroups], q1[kDepthGroups];
@@ -876,6 +867,13 @@ struct DepthLanes {
         at(last, l) = 0.0;
         at(evals, l) = 0.0;
         at(state, l) = kDescending;
+    }
+    // the two eggs' boundary points at the lanes' parameters, group v
+    CurvePointT<Vd> point1(int v) const {
+        return egg_curve_point_of(a1[v], b1[v], K1[v], q1[v], c1[v], sn1[v], 1.0 + c1[v]);
+    }
+    CurvePointT<Vd> point2(int v) const {
+        return egg_curve_point_of(a2[v], b2[v], K2[v], q2[v], c2[v], sn2[v], 1.0 + c2[v]);
     }
     // lanes [n, kDepthLanes) repeat lane 0 (valid numbers; depth_lanes_run idles them)
     void pad(int n) {
@@ -902,8 +900,8 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vm active = L.state[v] == kDescending;
             if (!any_lane(active)) continue;
             const Vd nc = L.nc[v], ns = L.ns[v];
-            const LaneCurve p = lane_curve_point(L.a1[v], L.b1[v], L.K1[v], L.q1[v], L.c1[v], L.sn1[v]);
-            const LaneCurve q = lane_curve_point(L.a2[v], L.b2[v], L.K2[v], L.q2[v], L.c2[v], L.sn2[v]);
+            const CurvePointT<Vd> p = L.point1(v);
+            const CurvePointT<Vd> q = L.point2(v);
             const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
             const Vd vx = -uy, vy = ux;
             const Vd G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
@@ -957,8 +955,8 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
         const Vm done = L.state[v] == kConverged;
         L.state[v] = select(L.state[v] == kDescending, splat(kGivenUp), L.state[v]);
         if (!any_lane(done)) continue;
-        const LaneCurve p = lane_curve_point(L.a1[v], L.b1[v], L.K1[v], L.q1[v], L.c1[v], L.sn1[v]);
-        const LaneCurve q = lane_curve_point(L.a2[v], L.b2[v], L.K2[v], L.q2[v], L.c2[v], L.sn2[v]);
+        const CurvePointT<Vd> p = L.point1(v);
+        const CurvePointT<Vd> q = L.point2(v);
         const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
         L.P1x[v] = select(done, P1x, L.P1x[v]);
         L.P1y[v] = select(done, P1y, L.P1y[v]);
