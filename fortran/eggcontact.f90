@@ -76,7 +76,7 @@ module eggcontact
 
   public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
             egg_contact_query, egg_penetration_query, egg_wall_query, egg_point_query, egg_segment_query, &
-            egg_broad_phase, egg_batch_contacts, egg_strerror, &
+            egg_broad_phase, egg_batch_contacts, egg_batch_contacts_gaps, egg_strerror, &
             egg_version_string
 
   ! The queries whose options may be NULL: each name is generic over a call
@@ -203,18 +203,18 @@ module eggcontact
       integer(c_int) :: c_segment_query
     end function c_segment_query
 
-    function c_batch_contacts(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
-                              contacts, capacity, count, stats) bind(C, name="egg_batch_contacts")
+    function c_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
+                                   contacts, capacity, count, stats, gaps) bind(C, name="egg_batch_contacts_gaps")
       import :: egg_shape, egg_pose, egg_pair, c_ptr, c_int
       integer(c_int), value :: n, nshapes, npairs, level, threads, capacity
       type(egg_shape), intent(in) :: shapes(*)
       integer(c_int), intent(in) :: shape_of(*)
       type(egg_pose), intent(in) :: poses(*)
       type(egg_pair), intent(in) :: pairs(*)
-      type(c_ptr), value :: opt, which, contacts, stats
+      type(c_ptr), value :: opt, which, contacts, stats, gaps
       integer(c_int), intent(out) :: count
-      integer(c_int) :: c_batch_contacts
-    end function c_batch_contacts
+      integer(c_int) :: c_batch_contacts_gaps
+    end function c_batch_contacts_gaps
 
     function c_strerror(status) bind(C, name="egg_strerror")
       import :: c_ptr, c_int
@@ -367,6 +367,47 @@ contains
     integer(c_int), intent(out) :: count
     type(egg_batch_stats), intent(inout), optional, target :: stats
     integer(c_int) :: egg_batch_contacts
+    egg_batch_contacts = batch(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, options_pointer(opt), &
+                               threads, capacity, count, c_null_ptr, which, contacts, stats)
+  end function egg_batch_contacts
+
+  ! egg_batch_contacts, and gaps(k) the proved gap of pairs(k) (npairs
+  ! entries; README, "Skipping pairs that are still apart").
+  function egg_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
+                                   contacts, capacity, count, stats, gaps)
+    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
+    type(egg_shape), intent(in) :: shapes(*)
+    integer(c_int), intent(in) :: shape_of(*)
+    type(egg_pose), intent(in) :: poses(*)
+    type(egg_pair), intent(in) :: pairs(*)
+    type(egg_options), intent(in), optional, target :: opt
+    integer(c_int), intent(inout), optional, target :: which(*)
+    type(egg_contact), intent(inout), optional, target :: contacts(*)
+    integer(c_int), intent(out) :: count
+    type(egg_batch_stats), intent(inout), optional, target :: stats
+    real(c_double), intent(inout), target :: gaps(*)
+    integer(c_int) :: egg_batch_contacts_gaps
+    type(c_ptr) :: pg
+    pg = c_null_ptr
+    if (npairs > 0) pg = c_loc(gaps(1))
+    egg_batch_contacts_gaps = batch(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, options_pointer(opt), &
+                                    threads, capacity, count, pg, which, contacts, stats)
+  end function egg_batch_contacts_gaps
+
+  ! the two batch calls' C call, the absent outputs as NULL
+  function batch(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, po, threads, capacity, count, pg, &
+                 which, contacts, stats)
+    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
+    type(egg_shape), intent(in) :: shapes(*)
+    integer(c_int), intent(in) :: shape_of(*)
+    type(egg_pose), intent(in) :: poses(*)
+    type(egg_pair), intent(in) :: pairs(*)
+    type(c_ptr), intent(in) :: po, pg
+    integer(c_int), intent(out) :: count
+    integer(c_int), intent(inout), optional, target :: which(*)
+    type(egg_contact), intent(inout), optional, target :: contacts(*)
+    type(egg_batch_stats), intent(inout), optional, target :: stats
+    integer(c_int) :: batch
     type(c_ptr) :: pw, pc, ps
     pw = c_null_ptr
     pc = c_null_ptr
@@ -374,9 +415,9 @@ contains
     if (present(which) .and. capacity > 0) pw = c_loc(which(1))
     if (present(contacts) .and. capacity > 0) pc = c_loc(contacts(1))
     if (present(stats)) ps = c_loc(stats)
-    egg_batch_contacts = c_batch_contacts(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
-                                          options_pointer(opt), threads, pw, pc, capacity, count, ps)
-  end function egg_batch_contacts
+    batch = c_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, po, threads, pw, pc, &
+                                  capacity, count, ps, pg)
+  end function batch
 
   ! A NUL-terminated static C string as a Fortran character value.
   function from_c_string(p) result(text)

@@ -251,6 +251,24 @@ EGG_API int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, cons
                                int *which, egg_contact *contacts, int capacity, int *count,
                                egg_batch_stats *stats);
 
+/* egg_batch_contacts, and for each candidate pair k a proved gap, for a
+   DEM code that steps the same pairs many times: gaps[k] > 0 is a distance
+   that the two eggs of an apart pair are at least apart; 0 for a touching
+   pair and where the call proved no gap (docs/definitions.md, "Gaps").
+   The pair stays apart while
+       |d(c_j - c_i)| + rbound_i |d theta_i| + rbound_j |d theta_j| < gaps[k]
+   (d: the change since the call of the centres' offset and of each angle;
+   rbound from egg_shape_init): no point of either egg moves further, so a
+   caller may skip the pair until then.  Gaps already allow for their
+   rounding and that of the sum.  Everything else is egg_batch_contacts',
+   to the bit; gaps (npairs entries) may be NULL.  Written whenever the
+   call returns other than EGG_EINVAL, EGG_ERANGE included. */
+EGG_API int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
+                                    const egg_pose *poses, const egg_pair *pairs, int npairs,
+                                    int level, const egg_options *opt, int threads,
+                                    int *which, egg_contact *contacts, int capacity, int *count,
+                                    egg_batch_stats *stats, double *gaps);
+
 /* Static text for a status code (never NULL). */
 EGG_API const char *egg_strerror(int status);
 

@@ -164,9 +164,10 @@ int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shap
     return egg::broad_phase(sc, margin, pairs, capacity, count);
 }
 
-int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
-                       const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
-                       int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats) {
+int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
+                            const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
+                            int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats,
+                            double *gaps) {
     if (count) *count = 0;
     if (stats) *stats = egg_batch_stats{};
     egg::Scene sc;
@@ -180,11 +181,18 @@ int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *s
         const egg_pair &p = pairs[k];
         if (p.i < 0 || p.i >= n || p.j < 0 || p.j >= n || p.i == p.j) return EGG_EINVAL;
     }
-    const egg::BatchOut out{which, contacts, capacity, count, stats};
+    const egg::BatchOut out{which, contacts, capacity, count, stats, gaps};
     const egg::Level lv = level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching
                         : level == EGG_LEVEL_DEPTH  ? egg::Level::kDepth
                                                     : egg::Level::kContact;
     return egg::batch_contacts(sc, pairs, npairs, set, lv, threads, out);
+}
+
+int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
+                       const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
+                       int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats) {
+    return egg_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which,
+                                   contacts, capacity, count, stats, nullptr);
 }
 
 const char *egg_strerror(int status) {

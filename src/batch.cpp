@@ -39,6 +39,7 @@ struct PairWork {
 struct Chunk {
     egg_contact out[kChunk];
     bool rejected[kChunk];  // apart by the bounding circles
+    double gap[kChunk];     // proved gaps (BatchOut::gaps)
     PairWork work[kChunk];
     int list[kChunk];       // slots waiting for a lock-step search
 };
@@ -64,11 +65,14 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
 enum class Route { kSettled, kOneAtATime, kLockstep };
 
 Route prepare(const Scene &sc, const egg_pair &p, const Settings &set, Level level, AngleMemo &angles, PairWork &w,
-              bool *rejected) {
+              bool *rejected, double *gap) {
     const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
     const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
     *rejected = !frame_from_angles(s1, q1, s2, q2, angles.of(p.i), angles.of(p.j), &w.f);
-    if (*rejected || axes_apart(s1, s2, w.f.T12)) return Route::kSettled;  // (not touching: out stays zero)
+    if (*rejected || axes_apart(s1, s2, w.f.T12)) {  // (not touching: out stays zero)
+        if (gap) *gap = bounds_gap(s1, q1, s2, q2, w.f, *rejected);
+        return Route::kSettled;
+    }
     w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);
     if (!on_common_path(w.c)) return Route::kOneAtATime;
     w.s1 = &s1;
@@ -90,8 +94,9 @@ inline void fill_lane(LaneSearch &L, int l, const egg_shape &A, const egg_shape 
 
 // The contact of pairs[k], slot k - begin of the chunk.
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                                Level level, Chunk &ch) {
-    if (level == Level::kDepth) return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected);
+                                Level level, bool gaps, Chunk &ch) {
+    if (level == Level::kDepth)
+        return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr);
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
         ch.out[slot] = egg_contact{};
@@ -103,7 +108,9 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
         ch.out[slot] = egg_contact{};
-        const Route route = prepare(sc, pairs[k], set, level, angles, ch.work[slot], &ch.rejected[slot]);
+        ch.gap[slot] = 0.0;  // (a search's miss proves no gap)
+        const Route route = prepare(sc, pairs[k], set, level, angles, ch.work[slot], &ch.rejected[slot],
+                                    gaps ? &ch.gap[slot] : nullptr);
         if (route == Route::kOneAtATime) one_at_a_time(slot);
         if (route == Route::kLockstep) ch.list[n1++] = slot;
     }
@@ -186,12 +193,13 @@ int batch_contacts(const Scene &sc, const egg_pair *pairs, int npairs, const Set
     for (int c = 0; c < nchunks; ++c) {
         Chunk ch;
         const int begin = c * kChunk, end = npairs - begin < kChunk ? npairs : begin + kChunk;
-        solve_chunk(sc, pairs, begin, end, set, level, ch);
+        solve_chunk(sc, pairs, begin, end, set, level, out.gaps != nullptr, ch);
 #ifdef _OPENMP
 #pragma omp ordered
 #endif
         for (int k = begin; k < end; ++k) {
             const egg_contact &r = ch.out[k - begin];
+            if (out.gaps) out.gaps[k] = ch.gap[k - begin];
             rejected += ch.rejected[k - begin];
             iterations += r.iterations;
             if (status == EGG_OK) status = r.status;  // the first failure, in pair order

@@ -25,6 +25,7 @@ struct BatchOut {
     int capacity;
     int *count;
     egg_batch_stats *stats;  // or NULL
+    double *gaps;            // per candidate pair (egg_batch_contacts_gaps), or NULL
 };
 
 int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,
@@ -32,8 +33,9 @@ int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const 
 
 // EGG_LEVEL_DEPTH for pairs [begin, end): out[k - begin] and rejected[k -
 // begin] as penetration_query gives them, to the bit; phase 0 in lock-step
-// (penetration.cpp).
+// (penetration.cpp).  gap[k - begin] (gap may be NULL): the pair's proved
+// gap, 0 where none (proved_gap, query.hpp).
 void penetration_chunk(const Scene &scene, const egg_pair *pairs, int begin, int end, const Settings &set,
-                       egg_contact *out, bool *rejected);
+                       egg_contact *out, bool *rejected, double *gap);
 
 }  // namespace egg

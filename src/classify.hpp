@@ -141,25 +141,45 @@ inline double support_bound(const egg_shape &S, double bmax, double vx, double v
 // the bounding circles; the GP pair queries, mostly asked about touching
 // pairs, do without.  Two circles skip it: their circles are exact.  bmax
 // comes from its closed form; the margin, far above the rounding of T12,
-// keeps every pair that touches to within 1e-12 of the sizes.
-inline bool axes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
-    if (both_circles(s1, s2)) return false;
+// keeps every pair that touches to within 1e-12 of the sizes.  Each axis
+// hands `gap` the distance of the centres' shadows on it and the reach of
+// the two bounds along it (margin included): apart by the difference when
+// it is positive.  gap returns true to stop.
+template <class Gap>
+inline void axes_gaps(const egg_shape &s1, const egg_shape &s2, const Frame &T12, Gap gap) {
+    if (both_circles(s1, s2)) return;
     const double h1 = widest_halfwidth(s1.b, s1.K), h2 = widest_halfwidth(s2.b, s2.K);
     const double margin = 1e-12 * (s1.a + s2.a + h1 + h2);
     const double ac = std::fabs(T12.r00), as = std::fabs(T12.r10);  // |cos|, |sin| of the relative angle
     // along egg 2's axes: egg 1's centre is T12's offset
-    if (std::fabs(T12.ox) > s2.a + s1.a * ac + h1 * as + margin) return true;
-    if (std::fabs(T12.oy) > h2 + s1.a * as + h1 * ac + margin) return true;
+    if (gap(std::fabs(T12.ox), s2.a + s1.a * ac + h1 * as + margin)) return;
+    if (gap(std::fabs(T12.oy), h2 + s1.a * as + h1 * ac + margin)) return;
     // along egg 1's axes: the offset turned back into egg 1's frame
     const double u = T12.r00 * T12.ox + T12.r10 * T12.oy, v = T12.r01 * T12.ox + T12.r11 * T12.oy;
-    if (std::fabs(u) > s1.a + s2.a * ac + h2 * as + margin) return true;
-    if (std::fabs(v) > h1 + s2.a * as + h2 * ac + margin) return true;
+    if (gap(std::fabs(u), s1.a + s2.a * ac + h2 * as + margin)) return;
+    if (gap(std::fabs(v), h1 + s2.a * as + h2 * ac + margin)) return;
     // along the line of the centres: egg 2's support towards egg 1, along
     // (ox, oy) / d in its frame, and egg 1's towards egg 2, along -(u, v) / d
     const double d = norm2(T12.ox, T12.oy);
-    if (!(d > 0.0)) return false;
+    if (!(d > 0.0)) return;
     const double w = 1.0 / d;
-    return support_bound(s2, h2, T12.ox * w, T12.oy * w) + support_bound(s1, h1, -u * w, -v * w) + margin < d;
+    gap(d, support_bound(s2, h2, T12.ox * w, T12.oy * w) + support_bound(s1, h1, -u * w, -v * w) + margin);
+}
+
+inline bool axes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    bool apart = false;
+    axes_gaps(s1, s2, T12, [&](double shadow, double reach) { return apart = shadow > reach; });
+    return apart;
+}
+
+// The widest of the axes' gaps (0 when no axis separates the eggs).
+inline double axes_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
+    double widest = 0.0;
+    axes_gaps(s1, s2, T12, [&](double shadow, double reach) {
+        widest = max2(widest, shadow - reach);
+        return false;
+    });
+    return widest;
 }
 
 // What the two shapes alone decide (no pose).

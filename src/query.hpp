@@ -200,6 +200,23 @@ inline bool frame_from_angles(const egg_shape &s1, const egg_pose &q1, const egg
     return true;
 }
 
+// A gap as egg_batch_contacts_gaps reports it (docs/definitions.md, "Gaps"):
+// less the rounding of the arithmetic that proved it (1e-12 of the sizes)
+// and of the caller's sum of motions (1e-9 of itself); 0 for none.
+inline double proved_gap(double gap, const egg_shape &s1, const egg_shape &s2) {
+    const double g = (gap - 1e-12 * (s1.rbound + s2.rbound)) * (1.0 - 1e-9);
+    return g > 0.0 ? g : 0.0;
+}
+
+// The gap of a pair settled apart before any search: between the bounding
+// circles (rcheck is at least rbound), or the axes' widest.
+inline double bounds_gap(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                         const PairFrame &f, bool circles_apart) {
+    const double g = circles_apart ? norm2(q1.x - q2.x, q1.y - q2.y) - (s1.rcheck + s2.rcheck)
+                                   : axes_gap(s1, s2, f.T12);
+    return proved_gap(g, s1, s2);
+}
+
 // A touching pair's contact from its particular points (level kContact):
 // overlap, normal (made continuous below a tiny overlap), global points.
 int pair_finish(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,

@@ -2,6 +2,8 @@
  * pre-check; the batch contacts are exactly the pair-by-pair ones, with any
  * number of threads; a buffer too small loses nothing; bad input. */
 #include "common.h"
+#include "polygon.h"
+#include "reference.h"
 #include "scene.h"
 
 #include <string.h>
@@ -230,6 +232,114 @@ static void test_batch_depth(void **state) {
     }
 }
 
+/* egg_batch_contacts_gaps: egg_batch_contacts' results to the bit, and
+   gaps that hold.  0 for a touching pair; for an apart one at most the
+   distance of two inscribed 2048-gons (farther apart than the eggs, by
+   about 1e-6 of the sizes), and at the depth for every 32nd at most the true distance
+   (minus ref_mtd's least s(n), the long-double reference, slow); and the
+   pair still apart (egg_penetration_query) after moves that use 99% of the
+   gap's allowance the worst way: egg j straight towards egg i, both turned.
+   *share: the part of the apart pairs with a gap. */
+static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int level, double *share) {
+    const size_t m = (size_t)(np > 0 ? np : 1);
+    egg_contact *c0 = (egg_contact *)malloc(m * sizeof(egg_contact)), *c1 = (egg_contact *)malloc(m * sizeof(egg_contact));
+    int *w0 = (int *)malloc(m * sizeof(int)), *w1 = (int *)malloc(m * sizeof(int));
+    char *touching = (char *)calloc(m, 1);
+    double *gaps = (double *)malloc(m * sizeof(double));
+    int n0 = -1, n1 = -1, k, apart = 0, with_gap = 0;
+    egg_batch_stats st0, st1;
+    enum { kSides = 2048 };
+    double *v1 = (double *)malloc(2 * kSides * sizeof(double)), *v2 = (double *)malloc(2 * kSides * sizeof(double));
+    assert_int_equal(egg_batch_contacts(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np, level,
+                                        NULL, 1, w0, c0, np, &n0, &st0),
+                     EGG_OK);
+    assert_int_equal(egg_batch_contacts_gaps(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
+                                             level, NULL, 2, w1, c1, np, &n1, &st1, gaps),
+                     EGG_OK);
+    assert_int_equal(n0, n1);
+    assert_memory_equal(c0, c1, (size_t)n0 * sizeof(egg_contact));
+    assert_memory_equal(w0, w1, (size_t)n0 * sizeof(int));
+    assert_memory_equal(&st0, &st1, sizeof st0);
+    for (k = 0; k < n1; ++k) touching[w1[k]] = 1;
+    for (k = 0; k < np; ++k) {
+        const egg_shape *s1 = &sc->shapes[sc->shape_of[pairs[k].i]], *s2 = &sc->shapes[sc->shape_of[pairs[k].j]];
+        const egg_pose *q1 = &sc->poses[pairs[k].i], *q2 = &sc->poses[pairs[k].j];
+        const double g = gaps[k], size = s1->rbound + s2->rbound;
+        double dir[2], mid[2], poly;
+        assert_true(g >= 0.0 && isfinite(g));
+        if (touching[k]) {
+            assert_true(g == 0.0);
+            continue;
+        }
+        ++apart;
+        if (g == 0.0) continue;
+        polygon_place(s1, q1, kSides, v1);
+        polygon_place(s2, q2, kSides, v2);
+        poly = -polygon_mtd(v1, v2, kSides, dir, mid);
+        if (!(g <= poly)) fail_msg("pair %d: gap %.17g above the polygons' distance %.17g", k, g, poly);
+        if (level == EGG_LEVEL_DEPTH && with_gap % 32 == 0) {
+            ref_egg e1, e2;
+            long double n[2], p1[2], p2[2], dist;
+            ref_make(&e1, s1->a, s1->b, s1->K, q1->x, q1->y, q1->theta);
+            ref_make(&e2, s2->a, s2->b, s2->K, q2->x, q2->y, q2->theta);
+            dist = -ref_mtd(&e1, &e2, n, p1, p2);
+            if (!(g <= dist + 1e-13 * size)) fail_msg("pair %d: gap %.17g above the distance %.17Lg", k, g, dist);
+        }
+        ++with_gap;
+        if (g > 1e-9 * size) {
+            egg_pose m1 = *q1, m2 = *q2;
+            egg_contact moved;
+            m2.x -= 0.495 * g * dir[0];
+            m2.y -= 0.495 * g * dir[1];
+            m1.theta += 0.2475 * g / s1->rbound;
+            m2.theta -= 0.2475 * g / s2->rbound;
+            assert_int_equal(egg_penetration_query(s1, &m1, s2, &m2, NULL, &moved), EGG_OK);
+            if (moved.touching) fail_msg("pair %d: touches after moves within its gap %.17g", k, g);
+        }
+    }
+    *share = apart > 0 ? (double)with_gap / apart : 1.0;
+    free(c0);
+    free(c1);
+    free(w0);
+    free(w1);
+    free(touching);
+    free(gaps);
+    free(v1);
+    free(v2);
+}
+
+/* Gaps on a Verlet list (pairs beyond the bounding circles too) of a gas
+   and of a crowded scene, circles and ellipses among the eggs, at each
+   level: at the depth, nearly every apart pair gets one (the axes', the
+   circles' or phase 0's separating direction), at the other levels those
+   the bounds settle. */
+static void test_batch_gaps(void **state) {
+    static const double spacings[] = {0.75, 0.5};
+    static const int levels[] = {EGG_LEVEL_DEPTH, EGG_LEVEL_CONTACT, EGG_LEVEL_TOUCHING};
+    size_t i, l;
+    (void)state;
+    for (i = 0; i < 2; ++i) {
+        test_scene sc;
+        int need = 0, np = 0;
+        egg_pair *p;
+        assert_true(scene_make(&sc, 600, 8, 500 + i, 0.97, 3.5, spacings[i], 0.0));
+        egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.2, NULL, 0, &need);
+        p = (egg_pair *)malloc((size_t)need * sizeof(egg_pair));
+        assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.2, p, need, &np),
+                         EGG_OK);
+        for (l = 0; l < 3; ++l) {
+            double share = 0.0;
+            check_gaps(&sc, p, np, levels[l], &share);
+            print_message("gaps: scene %d, level %d, %d pairs: %.3f of the apart ones have a gap\n", (int)i,
+                          levels[l], np, share);
+            if (levels[l] == EGG_LEVEL_DEPTH) assert_true(share > 0.95);
+            else assert_true(share > 0.3);
+        }
+        free(p);
+        scene_free(&sc);
+    }
+}
+
 /* Other solvers and tolerances go through the batch too. */
 static void test_batch_options(void **state) {
     test_scene sc;
@@ -398,6 +508,18 @@ static void test_bad_input(void **state) {
     assert_int_equal(egg_broad_phase(3, sh, 2, of, q, 0.0, bp, 4, &count), EGG_EINVAL);
     assert_int_equal(count, 0);
     assert_string_not_equal(egg_strerror(EGG_ENOMEM), egg_strerror(12345));
+    /* the gaps' call refuses as the plain one does, and writes no gap */
+    {
+        double gaps[2] = {-1.0, -1.0};
+        q[2].x = 3.5;
+        assert_int_equal(egg_batch_contacts_gaps(3, sh, 2, of, q, pr, 2, 4, NULL, 1, NULL, c, 4, &count, NULL, gaps),
+                         EGG_EINVAL);
+        assert_true(gaps[0] == -1.0 && gaps[1] == -1.0);
+        assert_int_equal(egg_batch_contacts_gaps(3, sh, 2, of, q, pr, 2, EGG_LEVEL_DEPTH, NULL, 1, NULL, c, 4, &count,
+                                                 NULL, gaps),
+                         EGG_OK);
+        assert_true(gaps[0] == 0.0 && gaps[1] > 0.0); /* 0-1 touch; 1-2 are about 0.3 apart */
+    }
 }
 
 int main(void) {
@@ -408,6 +530,7 @@ int main(void) {
         cmocka_unit_test(test_broad_phase_margin),
         cmocka_unit_test(test_batch_equals_pair_by_pair),
         cmocka_unit_test(test_batch_depth),
+        cmocka_unit_test(test_batch_gaps),
         cmocka_unit_test(test_batch_options),
         cmocka_unit_test(test_batch_threads),
         cmocka_unit_test(test_batch_buffer_too_small),

@@ -86,6 +86,7 @@ contains
     type(egg_contact) :: contacts(8), one
     type(egg_batch_stats) :: stats
     type(egg_options) :: o
+    real(c_double) :: gaps(8)
     call check(egg_shape_init(shapes(1), 1d0, 0.6d0, 0.5d0) == EGG_OK, 'scene shape 1')
     call check(egg_shape_init(shapes(2), 0.8d0, 0.8d0, 0d0) == EGG_OK, 'scene shape 2')
     do k = 1, n
@@ -119,6 +120,16 @@ contains
                    all(one%normal == contacts(j)%normal), 'batch contact = pair query, at its level')
       end do
     end do
+    ! the proved gaps (the depth's touching pairs are still in which(1:k)):
+    ! 0 for a touching pair; the first egg and the third, 3 apart, have one
+    call check(count < 8, 'batch gaps: room for one more pair')
+    pairs(count + 1) = egg_pair(0, 2)
+    gaps = -1d0
+    st = egg_batch_contacts_gaps(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
+                                 capacity=0, count=i, gaps=gaps)
+    call check(st == EGG_ERANGE .and. i == k .and. all(gaps(which(1:k) + 1) == 0d0) .and. &
+               all(gaps(1:count + 1) >= 0d0) .and. gaps(count + 1) > 0d0 .and. gaps(count + 1) < 3d0, &
+               'batch gaps: 0 for the touching pairs, one for the far pair')
     call egg_options_default(o)
     st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_TOUCHING, o, 2, &
                             contacts=contacts, capacity=1, count=i)
