@@ -62,8 +62,9 @@ public:
     double *theta() const;  // per-atom angle, owned and ghost atoms
 
     // the last compute(): candidate pairs (local indices, the lower atom ID
-    // first), and for each of its last_count() touching ones its index in
-    // `pairs` and its contact
+    // first; a neighbour its gap still proves apart is left out), and for
+    // each of its last_count() touching ones its index in `pairs` and its
+    // contact
     const std::vector<egg_pair> &last_pairs() const { return pairs_; }
     int last_count() const { return ncontacts_; }
     const int *last_which() const { return which_.data(); }
@@ -76,6 +77,10 @@ public:
     // the rank that owns its lower-ID atom) and its largest overlap relative
     // to the smaller half-width b of the two eggs
     int contact_count() const { return contact_count_; }
+    // the last compute()'s neighbour-list entries, and those left out, proved
+    // still apart by their gaps
+    int neighbours() const { return neighbours_; }
+    int skipped() const { return skipped_; }
     double largest_overlap() const { return largest_overlap_; }
 
 private:
@@ -88,6 +93,7 @@ private:
     egg_options options_;
     ContactDefinition definition_ = kDefaultContact;
     bool announced_ = false;  // the contact named in the log once
+    bool skip_apart_ = true;  // gaps yes: neighbours proved still apart are left out
     std::vector<bool> has_shape_;     // by type
     std::vector<egg_shape> shapes_;    // by type - 1
     std::vector<egg_metrics> metrics_;
@@ -100,6 +106,20 @@ private:
     std::vector<int> which_;
     std::vector<egg_contact> contacts_;
     std::vector<PairForce> forces_;
+    // per neighbour-list entry (i, j), the gap egg_batch_contacts_gaps proved
+    // and x_j - x_i and the two angles then: while they have moved less, the
+    // pair is still apart (docs/definitions.md, "Gaps")
+    struct Apart {
+        double gap, ox, oy, theta_i, theta_j;
+    };
+    struct Entry {
+        int e, i;  // a candidate pair's neighbour-list entry, and its i
+    };
+    std::vector<Apart> apart_;
+    std::vector<Entry> entry_;   // by candidate pair
+    std::vector<double> gaps_;   // by candidate pair
+    std::vector<double> reach_;  // per atom: its shape's rbound
+    int neighbours_ = 0, skipped_ = 0;
     int ncontacts_ = 0;
     int contact_count_ = 0;
     double largest_overlap_ = 0.0;

@@ -80,13 +80,14 @@ void PairEgg::allocate()
 }
 
 // pair_style egg kn K kt K gamman G gammat G mu M [contact gp|depth]
-//            [tangential history|off] [tol T] [max_iter N]
+//            [tangential history|off] [tol T] [max_iter N] [gaps yes|no]
 void PairEgg::settings(int narg, char **arg)
 {
     const char *style = "pair_style egg";
     // a pair_style line again starts from the defaults
     definition_ = kDefaultContact;
     law_.tangential = true;
+    skip_apart_ = true;
     egg_options_default(&options_);
     announced_ = false;
     bool have[5] = {false, false, false, false, false};
@@ -115,6 +116,10 @@ void PairEgg::settings(int narg, char **arg)
             if (std::strcmp(value, "history") == 0) law_.tangential = true;
             else if (std::strcmp(value, "off") == 0) law_.tangential = false;
             else error->all(FLERR, "pair_style egg: tangential must be history or off");
+        } else if (std::strcmp(key, "gaps") == 0) {
+            if (std::strcmp(value, "yes") == 0) skip_apart_ = true;
+            else if (std::strcmp(value, "no") == 0) skip_apart_ = false;
+            else error->all(FLERR, "pair_style egg: gaps must be yes or no");
         } else if (std::strcmp(key, "tol") == 0) {
             options_.tol = parse_number(error, std::string(style) + ": tol", value, NumberRange::kPositive);
         } else if (std::strcmp(key, "max_iter") == 0) {
@@ -127,7 +132,7 @@ void PairEgg::settings(int narg, char **arg)
             options_.max_iter = static_cast<int>(n);
         } else {
             const std::string msg = std::string(style) + ": unknown keyword '" + key +
-                                    "' (kn kt gamman gammat mu contact tangential tol max_iter)";
+                                    "' (kn kt gamman gammat mu contact tangential tol max_iter gaps)";
             error->all(FLERR, msg.c_str());
         }
     }
@@ -253,7 +258,9 @@ double PairEgg::init_one(int i, int j)
 
 // The touching pairs of this rank's neighbour list: every pair is handed to
 // the library with the lower atom ID first, so that the two ranks that see a
-// pair across their boundary compute it to the same bits.
+// pair across their boundary compute it to the same bits.  A neighbour that
+// was proved apart by a gap it has not yet moved through is left out (it is
+// still apart: the contacts are the same to the bit without the gaps).
 void PairEgg::contacts()
 {
     const int nlocal = atom->nlocal;
@@ -264,23 +271,40 @@ void PairEgg::contacts()
     const double *th = theta();
     poses_.resize(nall);
     shape_of_.resize(nall);
+    reach_.resize(nall);
     for (int i = 0; i < nall; i++) {
         poses_[i].x = x[i][0];
         poses_[i].y = x[i][1];
         poses_[i].theta = th[i];
         shape_of_[i] = type[i] - 1;
+        reach_[i] = shapes_[type[i] - 1].rbound;
     }
+    // gaps hold while the list does: a new list (or a run's set-up) starts afresh
+    int entries = 0;
+    for (int ii = 0; ii < list->inum; ii++) entries += list->numneigh[list->ilist[ii]];
+    if (neighbor->ago == 0 || update->setupflag || !skip_apart_ || static_cast<int>(apart_.size()) != entries)
+        apart_.assign(entries, Apart{0.0, 0.0, 0.0, 0.0, 0.0});
     pairs_.clear();
-    for (int ii = 0; ii < list->inum; ii++) {
+    entry_.clear();
+    for (int ii = 0, e = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         const int *jlist = list->firstneigh[i];
-        for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const double xi = x[i][0], yi = x[i][1], ti = th[i], ri = reach_[i];
+        for (int jj = 0; jj < list->numneigh[i]; jj++, e++) {
             const int j = jlist[jj] & NEIGHMASK;
+            const Apart &a = apart_[e];
+            // how far a point of either egg can have moved since the gap was
+            // proved (|dx| + |dy| is at least the offset's change)
+            if (a.gap > 0.0 && std::fabs(x[j][0] - xi - a.ox) + std::fabs(x[j][1] - yi - a.oy) +
+                                       ri * std::fabs(ti - a.theta_i) + reach_[j] * std::fabs(th[j] - a.theta_j) <
+                                   a.gap)
+                continue;
             if (tag[i] == tag[j]) stop_one(lmp, FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
             egg_pair p;
             p.i = tag[i] < tag[j] ? i : j;
             p.j = tag[i] < tag[j] ? j : i;
             pairs_.push_back(p);
+            entry_.push_back(Entry{e, i});
         }
     }
     const int npairs = static_cast<int>(pairs_.size());
@@ -289,17 +313,26 @@ void PairEgg::contacts()
     if (static_cast<int>(contacts_.size()) < npairs) {
         which_.resize(npairs);
         contacts_.resize(npairs);
+        gaps_.resize(npairs);
     }
     int count = 0;
     const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_DEPTH;
-    const int status = egg_batch_contacts(nall, shapes_.data(), static_cast<int>(shapes_.size()), shape_of_.data(),
-                                          poses_.data(), pairs_.data(), npairs, level, &options_, 1, which_.data(),
-                                          contacts_.data(), npairs, &count, nullptr);
+    const int status = egg_batch_contacts_gaps(nall, shapes_.data(), static_cast<int>(shapes_.size()),
+                                               shape_of_.data(), poses_.data(), pairs_.data(), npairs, level,
+                                               &options_, 1, which_.data(), contacts_.data(), npairs, &count, nullptr,
+                                               skip_apart_ ? gaps_.data() : nullptr);
     if (status == EGG_EINVAL || status == EGG_ERANGE) {
         const std::string msg = std::string("pair_style egg: the contact query refused the step: ") +
                                 egg_strerror(status) + " (a position or angle not finite?)";
         stop_one(lmp, FLERR, msg);
     }
+    for (int k = 0; k < npairs && skip_apart_; k++) {
+        const egg_pair &p = pairs_[k];
+        const int i = entry_[k].i, j = i == p.i ? p.j : p.i;  // (the list's order)
+        apart_[entry_[k].e] = Apart{gaps_[k], x[j][0] - x[i][0], x[j][1] - x[i][1], th[i], th[j]};
+    }
+    neighbours_ = entries;
+    skipped_ = entries - npairs;
     ncontacts_ = count;
 }
 

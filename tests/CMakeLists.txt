@@ -107,7 +107,7 @@ set_tests_properties(abi_baseline PROPERTIES SKIP_RETURN_CODE 77)
 
 # The LIGGGHTS host (liggghts/): its tests where it is built, else each
 # reports skipped with the reason.
-set(EGG_HOST_TESTS host_circles_match_gran host_ranks_agree host_matches_library host_bad_input host_energy host_crowd host_polydisperse host_restart_1 host_restart_2 host_lab_insert host_lab_contacts host_lab_walls host_study_quick)
+set(EGG_HOST_TESTS host_circles_match_gran host_ranks_agree host_matches_library host_gaps host_bad_input host_energy host_crowd host_polydisperse host_restart_1 host_restart_2 host_lab_insert host_lab_contacts host_lab_walls host_study_quick)
 if(EGG_HOST_BUILT)
   add_subdirectory(host)
 else()

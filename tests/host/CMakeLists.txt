@@ -15,6 +15,8 @@ add_test(NAME host_circles_match_gran
 add_test(NAME host_ranks_agree
          COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:host_check> ranks)
 add_test(NAME host_matches_library COMMAND host_check library)
+add_test(NAME host_gaps
+         COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:host_check> gaps)
 add_test(NAME host_crowd
          COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:host_check> crowd)
 add_test(NAME host_bad_input

@@ -490,6 +490,67 @@ void crowd()
 
 }  // namespace
 
+// ---- gaps: leaving out the neighbours still proved apart changes nothing ----
+
+// A granular gas of eggs on 2 ranks (the bench's, 30 x 30, periodic) with
+// gaps yes (the default) and gaps no, side by side: the same state to the
+// bit, forces included, every 25 steps; most neighbours left out.
+void gaps()
+{
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    auto gas = [](const char *gaps) {
+        return std::string(
+                   "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary p p p\nnewton off\n"
+                   "communicate single vel yes\nprocessors * 1 1\n"
+                   "region box block 0 0.078 0 0.078 -0.001 0.001 units box\ncreate_box 3 box\n"
+                   "neighbor 0.0004 bin\nneigh_modify delay 0\nlattice sq 0.0026 origin 0.5 0.5 0\n"
+                   "create_atoms 1 box\nvariable cell atom floor(x/0.0026)+floor(y/0.0026)\n"
+                   "variable kind atom 1+v_cell-3*floor(v_cell/3)\nset group all type v_kind\n"
+                   "variable vx atom 0.3*sin(x*2711+y*1009)\nvariable vy atom 0.3*cos(x*1297+y*3001)\n"
+                   "set group all vx v_vx vy v_vy\n"
+                   "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5 gaps ") +
+               gaps +
+               "\npair_coeff 1 1 0.0010 0.0007 0.95\npair_coeff 2 2 0.0011 0.0004 0.00\n"
+               "pair_coeff 3 3 0.0009 0.0007 0.80\nfix integrate all nve/egg density 2500\nfix plane all enforce2d\n"
+               "run 0\nvariable golden atom (x*0.6180339887+y*0.4142135624)/0.0026\n"
+               "variable angle atom 6.283185307*(v_golden-floor(v_golden))\n"
+               "set group all property/atom eggTheta v_angle\ntimestep 2e-5\n";
+    };
+    Instance with(MPI_COMM_WORLD), without(MPI_COMM_WORLD);
+    with.run(gas("yes"));
+    without.run(gas("no"));
+    egg_host::PairEgg *pair = egg_host::find_pair_egg(with.lmp, "host_check gaps");
+    bool same = true;
+    long long left_out = 0, neighbours = 0;
+    int contacts = 0;
+    for (int step = 0; step < 400; step += 25) {
+        with.run("run 25");
+        without.run("run 25");
+        const State a = gather(with), b = gather(without);
+        if (me == 0 && (a.atoms.size() != b.atoms.size() || largest_difference(a, b, 0, 8, nullptr) != 0.0))
+            same = false;
+        long long mine[2] = {pair->skipped(), pair->neighbours()}, all[2] = {0, 0};
+        MPI_Allreduce(mine, all, 2, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+        left_out += all[0];
+        neighbours += all[1];
+        int c = pair->contact_count(), call = 0;
+        MPI_Allreduce(&c, &call, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+        contacts += call;
+    }
+    if (me == 0) {
+        char what[300];
+        std::snprintf(what, sizeof what,
+                      "gaps: a gas of 900 eggs on 2 ranks, 400 steps (%d contacts at the 16 checks): gaps yes and no "
+                      "the same to the bit",
+                      contacts);
+        check(same && contacts > 100, what);
+        std::snprintf(what, sizeof what, "gaps: %.2f of the neighbours left out (the last step of each 25), needed 0.5",
+                      static_cast<double>(left_out) / static_cast<double>(neighbours > 0 ? neighbours : 1));
+        check(left_out > neighbours / 2, what);
+    }
+}
+
 int main(int argc, char **argv)
 {
     start_checks(&argc, &argv);
@@ -500,12 +561,13 @@ int main(int argc, char **argv)
     else if (what == "circles-run") circles_run();
     else if (what == "ranks") ranks();
     else if (what == "crowd") crowd();
+    else if (what == "gaps") gaps();
     else if (what == "library") {
         library("gp");
         library("depth");
     }
     else {
-        if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library|crowd\n");
+        if (me == 0) std::fprintf(stderr, "usage: host_check circles|circles-run|ranks|library|crowd|gaps\n");
         failures = 1;
     }
     return finish_checks(failures);
