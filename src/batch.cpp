@@ -69,8 +69,16 @@ Route prepare(const Scene &sc, const egg_pair &p, const Settings &set, Level lev
     const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
     const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
     *rejected = !frame_from_angles(s1, q1, s2, q2, angles.of(p.i), angles.of(p.j), &w.f);
-    if (*rejected || axes_apart(s1, s2, w.f.T12)) {  // (not touching: out stays zero)
-        if (gap) *gap = bounds_gap(s1, q1, s2, q2, w.f, *rejected);
+    // (apart by the circles or the axes: not touching, out stays zero)
+    if (*rejected) {
+        if (gap) *gap = circles_gap(s1, q1, s2, q2);
+        return Route::kSettled;
+    }
+    if (gap) {
+        const double g = axes_gap(s1, s2, w.f.T12);  // (> 0 exactly when axes_apart holds)
+        *gap = proved_gap(g, s1, s2);
+        if (g > 0.0) return Route::kSettled;
+    } else if (axes_apart(s1, s2, w.f.T12)) {
         return Route::kSettled;
     }
     w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);

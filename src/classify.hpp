@@ -172,14 +172,15 @@ inline bool axes_apart(const egg_shape &s1, const egg_shape &s2, const Frame &T1
     return apart;
 }
 
-// The widest of the axes' gaps (0 when no axis separates the eggs).
+// The gap of the first axis that separates the eggs, as axes_apart finds it
+// (0 when none does): positive exactly when axes_apart holds.
 inline double axes_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T12) {
-    double widest = 0.0;
+    double gap = 0.0;
     axes_gaps(s1, s2, T12, [&](double shadow, double reach) {
-        widest = max2(widest, shadow - reach);
-        return false;
+        if (shadow > reach) gap = shadow - reach;
+        return shadow > reach;
     });
-    return widest;
+    return gap;
 }
 
 // What the two shapes alone decide (no pose).

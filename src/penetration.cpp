@@ -854,7 +854,8 @@ struct DepthLanes {
     Vd nc[kDepthGroups], ns[kDepthGroups], c1[kDepthGroups], sn1[kDepthGroups], c2[kDepthGroups], sn2[kDepthGroups];
     Vd last[kDepthGroups], evals[kDepthGroups], state[kDepthGroups];
     Vd depth[kDepthGroups], P1x[kDepthGroups], P1y[kDepthGroups], P2x[kDepthGroups], P2y[kDepthGroups];
-    Vd gap[kDepthGroups];  // a separating direction's proved gap (0: none)
+    // a separating direction's near-miss bound, slack / room (room 0: none)
+    Vd slack[kDepthGroups], room[kDepthGroups];
 
     static double &at(Vd *v, int l) { return reinterpret_cast<double *>(v)[l]; }
     static double at(const Vd *v, int l) { return reinterpret_cast<const double *>(v)[l]; }
@@ -868,7 +869,7 @@ struct DepthLanes {
         at(last, l) = 0.0;
         at(evals, l) = 0.0;
         at(state, l) = kDescending;
-        at(gap, l) = 0.0;
+        at(room, l) = 0.0;
     }
     // the two eggs' boundary points at the lanes' parameters, group v
     CurvePointT<Vd> point1(int v) const {
@@ -880,40 +881,15 @@ struct DepthLanes {
     // lanes [n, kDepthLanes) repeat lane 0 (valid numbers; depth_lanes_run idles them)
     void pad(int n) {
         Vd *const fields[] = {a1, b1, K1, q1, a2, b2, K2, q2, r00, r01, r10, r11, ox, oy, rho1, rho2,
-                              nc, ns, c1, sn1, c2, sn2, last, evals, state, gap};
+                              nc, ns, c1, sn1, c2, sn2, last, evals, state, room};
         for (Vd *f : fields)
             for (int l = n; l < kDepthLanes; ++l) at(f, l) = at(f, 0);
     }
 };
 
-// joint_mtd's quantities at a direction (n in egg 2's frame) and the lanes'
-// points, in its order: the same bits.  faces: s < 0 at points that face the
-// direction, where the near-miss bound holds: s(n) <= depth + slack / room
-// (rho sin^2 theta for each egg), so that gap() is a distance the two eggs
-// are at least apart when it is positive.
-struct LaneTerms {
-    Vd G1, H1, M1, G2, H2, M2, P1x, P1y, depth, G3, slack, room;
-    Vm faces;
-    Vd gap() const { return select(faces, -depth - slack / room, splat(0.0)); }
-};
-EGG_INLINE LaneTerms lane_terms(const DepthLanes &L, int v, Vd nc, Vd ns, const CurvePointT<Vd> &p,
-                                const CurvePointT<Vd> &q) {
-    LaneTerms t;
-    const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
-    const Vd vx = -uy, vy = ux;
-    t.G1 = p.dx * ux + p.dy * uy, t.H1 = p.ddx * ux + p.ddy * uy, t.M1 = p.dx * vx + p.dy * vy;
-    t.G2 = q.dx * nc + q.dy * ns, t.H2 = q.ddx * nc + q.ddy * ns, t.M2 = q.dy * nc - q.dx * ns;
-    t.P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], t.P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
-    const Vd Dx = t.P1x - q.x, Dy = t.P1y - q.y;
-    t.depth = nc * Dx + ns * Dy, t.G3 = nc * Dy - ns * Dx;
-    const Vd v1 = t.G1 * t.G1 + t.M1 * t.M1, v2 = t.G2 * t.G2 + t.M2 * t.M2;
-    t.slack = L.rho1[v] * (t.G1 * t.G1) * v2 + L.rho2[v] * (t.G2 * t.G2) * v1;
-    t.room = v1 * v2;
-    t.faces = all_of(t.depth < 0.0, all_of(t.M1 > 0.0, t.M2 < 0.0));
-    return t;
-}
-
-// joint_mtd's loop over lanes [0, n) (the rest idle)
+// joint_mtd's loop over lanes [0, n) (the rest idle); kGaps: and each
+// separating direction's bound (egg_batch_contacts_gaps)
+template <bool kGaps>
 EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
     const Vd lane0 = {0.0, 1.0, 2.0, 3.0};
     for (int v = 0; v < kDepthGroups; ++v) {
@@ -931,9 +907,16 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vd nc = L.nc[v], ns = L.ns[v];
             const CurvePointT<Vd> p = L.point1(v);
             const CurvePointT<Vd> q = L.point2(v);
-            const LaneTerms t = lane_terms(L, v, nc, ns, p, q);
-            const Vd G1 = t.G1, H1 = t.H1, M1 = t.M1, G2 = t.G2, H2 = t.H2, M2 = t.M2, depth = t.depth, G3 = t.G3;
-            const Vm apart = all_of(t.faces, t.slack < -depth * t.room);
+            const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
+            const Vd vx = -uy, vy = ux;
+            const Vd G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
+            const Vd G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
+            const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
+            const Vd Dx = P1x - q.x, Dy = P1y - q.y;
+            const Vd depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
+            const Vd v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
+            const Vd slack = L.rho1[v] * (G1 * G1) * v2 + L.rho2[v] * (G2 * G2) * v1, room = v1 * v2;
+            const Vm apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)), slack < -depth * room);
             const Vd B1 = M1, B2 = -M2;
             const Vd S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
             Vd dphi = (-G3 + B1 * G1 / H1 + B2 * G2 / H2) / S2;
@@ -954,9 +937,12 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vm stop = all_of(active, apart), move = all_of(all_of(active, not_of(apart)), model);
             const Vm given_up = all_of(all_of(active, not_of(apart)), not_of(model));
             L.depth[v] = select(stop, depth, L.depth[v]);
-            if (any_lane(stop)) L.gap[v] = select(stop, t.gap(), L.gap[v]);
-            L.P1x[v] = select(stop, t.P1x, L.P1x[v]);
-            L.P1y[v] = select(stop, t.P1y, L.P1y[v]);
+            if constexpr (kGaps) {
+                L.slack[v] = select(stop, slack, L.slack[v]);
+                L.room[v] = select(stop, room, L.room[v]);
+            }
+            L.P1x[v] = select(stop, P1x, L.P1x[v]);
+            L.P1y[v] = select(stop, P1y, L.P1y[v]);
             L.P2x[v] = select(stop, q.x, L.P2x[v]);
             L.P2y[v] = select(stop, q.y, L.P2y[v]);
             L.nc[v] = select(move, ncn, nc);
@@ -980,24 +966,33 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
         if (!any_lane(done)) continue;
         const CurvePointT<Vd> p = L.point1(v);
         const CurvePointT<Vd> q = L.point2(v);
-        const LaneTerms t = lane_terms(L, v, L.nc[v], L.ns[v], p, q);
-        L.P1x[v] = select(done, t.P1x, L.P1x[v]);
-        L.P1y[v] = select(done, t.P1y, L.P1y[v]);
+        const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
+        L.P1x[v] = select(done, P1x, L.P1x[v]);
+        L.P1y[v] = select(done, P1y, L.P1y[v]);
         L.P2x[v] = select(done, q.x, L.P2x[v]);
         L.P2y[v] = select(done, q.y, L.P2y[v]);
-        L.depth[v] = select(done, t.depth, L.depth[v]);
-        // a minimum at or below 0: its direction separates, the gap proved as
-        // at the near-miss stop
-        const Vm apart = all_of(done, t.faces);
-        if (any_lane(apart)) L.gap[v] = select(apart, t.gap(), L.gap[v]);
+        L.depth[v] = select(done, L.nc[v] * (P1x - q.x) + L.ns[v] * (P1y - q.y), L.depth[v]);
+        if constexpr (!kGaps) continue;
+        // a minimum below 0 at points facing its direction separates: its
+        // bound as at the near-miss stop
+        const Vd nc = L.nc[v], ns = L.ns[v];
+        const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
+        const Vd G1 = p.dx * ux + p.dy * uy, M1 = p.dx * -uy + p.dy * ux;
+        const Vd G2 = q.dx * nc + q.dy * ns, M2 = q.dy * nc - q.dx * ns;
+        const Vd v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
+        const Vm faces = all_of(all_of(done, L.depth[v] < 0.0), all_of(M1 > 0.0, M2 < 0.0));
+        L.slack[v] = select(faces, L.rho1[v] * (G1 * G1) * v2 + L.rho2[v] * (G2 * G2) * v1, L.slack[v]);
+        L.room[v] = select(faces, v1 * v2, L.room[v]);
     }
 }
 
 // The chunk, cloned as the pair query is (query.hpp), and internal for the
-// same reason: the clones' dispatcher stays out of the symbols.
-EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                               egg_contact *out, bool *rejected, double *gap) {
-    if (gap)
+// same reason: the clones' dispatcher stays out of the symbols.  kGaps: gap
+// is written (a separate instance: the plain batch's code stays as it was).
+template <bool kGaps>
+EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
+                      egg_contact *out, bool *rejected, double *gap) {
+    if constexpr (kGaps)
         for (int k = begin; k < end; ++k) gap[k - begin] = 0.0;
     auto one_at_a_time = [&](int k) {
         const egg_pair &p = pairs[k];
@@ -1015,7 +1010,7 @@ EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin
     // the lanes' results, as penetration_impl writes them
     auto flush = [&]() {
         L.pad(n);
-        depth_lanes_run(L, n, set);
+        depth_lanes_run<kGaps>(L, n, set);
         for (int l = 0; l < n; ++l) {
             const egg_pair &p = pairs[which[l]];
             const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
@@ -1028,7 +1023,11 @@ EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin
             c.status = EGG_OK;
             c.iterations = static_cast<int>(DepthLanes::at(L.evals, l));
             if (!(depth > 0.0)) {  // a separating direction: apart
-                if (gap) gap[which[l] - begin] = proved_gap(DepthLanes::at(L.gap, l), s1, s2);
+                // the gap its direction proves (docs/definitions.md, "Gaps")
+                if constexpr (kGaps) {
+                    const double room = DepthLanes::at(L.room, l);
+                    if (room > 0.0) gap[which[l] - begin] = proved_gap(-depth - DepthLanes::at(L.slack, l) / room, s1, s2);
+                }
                 continue;
             }
             c.touching = 1;
@@ -1047,8 +1046,11 @@ EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin
         const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         rejected[k - begin] = apart;
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
-        if (apart || axes_apart(s1, s2, f.T12)) {
-            if (gap) gap[k - begin] = bounds_gap(s1, sc.poses[p.i], s2, sc.poses[p.j], f, apart);
+        if constexpr (kGaps) {
+            const double g = apart ? circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]) : axes_gap(s1, s2, f.T12);
+            gap[k - begin] = apart ? g : proved_gap(g, s1, s2);
+            if (apart || g > 0.0) continue;
+        } else if (apart || axes_apart(s1, s2, f.T12)) {
             continue;
         }
         CentreLine st;
@@ -1064,11 +1066,21 @@ EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin
     if (n > 0) flush();
 }
 
+EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
+                               egg_contact *out, bool *rejected) {
+    chunk<false>(sc, pairs, begin, end, set, out, rejected, nullptr);
+}
+EGG_HOT_CLONES void chunk_gaps_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
+                                    egg_contact *out, bool *rejected, double *gap) {
+    chunk<true>(sc, pairs, begin, end, set, out, rejected, gap);
+}
+
 }  // namespace
 
 void penetration_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                        egg_contact *out, bool *rejected, double *gap) {
-    chunk_impl(sc, pairs, begin, end, set, out, rejected, gap);
+    if (gap) chunk_gaps_impl(sc, pairs, begin, end, set, out, rejected, gap);
+    else chunk_impl(sc, pairs, begin, end, set, out, rejected);
 }
 
 }  // namespace egg

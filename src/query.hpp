@@ -208,13 +208,10 @@ inline double proved_gap(double gap, const egg_shape &s1, const egg_shape &s2) {
     return g > 0.0 ? g : 0.0;
 }
 
-// The gap of a pair settled apart before any search: between the bounding
-// circles (rcheck is at least rbound), or the axes' widest.
-inline double bounds_gap(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                         const PairFrame &f, bool circles_apart) {
-    const double g = circles_apart ? norm2(q1.x - q2.x, q1.y - q2.y) - (s1.rcheck + s2.rcheck)
-                                   : axes_gap(s1, s2, f.T12);
-    return proved_gap(g, s1, s2);
+// The gap between the bounding circles of a pair they settle (rcheck is at
+// least rbound).
+inline double circles_gap(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2) {
+    return proved_gap(norm2(q1.x - q2.x, q1.y - q2.y) - (s1.rcheck + s2.rcheck), s1, s2);
 }
 
 // A touching pair's contact from its particular points (level kContact):
