@@ -367,12 +367,21 @@ contains
     integer(c_int), intent(out) :: count
     type(egg_batch_stats), intent(inout), optional, target :: stats
     integer(c_int) :: egg_batch_contacts
-    egg_batch_contacts = batch(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, options_pointer(opt), &
-                               threads, capacity, count, c_null_ptr, which, contacts, stats)
+    type(c_ptr) :: pw, pc, ps
+    pw = c_null_ptr
+    pc = c_null_ptr
+    ps = c_null_ptr
+    if (present(which) .and. capacity > 0) pw = c_loc(which(1))
+    if (present(contacts) .and. capacity > 0) pc = c_loc(contacts(1))
+    if (present(stats)) ps = c_loc(stats)
+    egg_batch_contacts = c_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
+                                               options_pointer(opt), threads, pw, pc, capacity, count, ps, c_null_ptr)
   end function egg_batch_contacts
 
   ! egg_batch_contacts, and gaps(k) the proved gap of pairs(k) (npairs
-  ! entries; README, "Skipping pairs that are still apart").
+  ! entries; README, "Skipping pairs that are still apart").  (The absent
+  ! outputs' pointers are made here: an absent array handed on to another
+  ! procedure trips the undefined-behaviour sanitizer.)
   function egg_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
                                    contacts, capacity, count, stats, gaps)
     integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
@@ -387,37 +396,18 @@ contains
     type(egg_batch_stats), intent(inout), optional, target :: stats
     real(c_double), intent(inout), target :: gaps(*)
     integer(c_int) :: egg_batch_contacts_gaps
-    type(c_ptr) :: pg
-    pg = c_null_ptr
-    if (npairs > 0) pg = c_loc(gaps(1))
-    egg_batch_contacts_gaps = batch(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, options_pointer(opt), &
-                                    threads, capacity, count, pg, which, contacts, stats)
-  end function egg_batch_contacts_gaps
-
-  ! the two batch calls' C call, the absent outputs as NULL
-  function batch(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, po, threads, capacity, count, pg, &
-                 which, contacts, stats)
-    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
-    type(egg_shape), intent(in) :: shapes(*)
-    integer(c_int), intent(in) :: shape_of(*)
-    type(egg_pose), intent(in) :: poses(*)
-    type(egg_pair), intent(in) :: pairs(*)
-    type(c_ptr), intent(in) :: po, pg
-    integer(c_int), intent(out) :: count
-    integer(c_int), intent(inout), optional, target :: which(*)
-    type(egg_contact), intent(inout), optional, target :: contacts(*)
-    type(egg_batch_stats), intent(inout), optional, target :: stats
-    integer(c_int) :: batch
-    type(c_ptr) :: pw, pc, ps
+    type(c_ptr) :: pw, pc, ps, pg
     pw = c_null_ptr
     pc = c_null_ptr
     ps = c_null_ptr
+    pg = c_null_ptr
     if (present(which) .and. capacity > 0) pw = c_loc(which(1))
     if (present(contacts) .and. capacity > 0) pc = c_loc(contacts(1))
     if (present(stats)) ps = c_loc(stats)
-    batch = c_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, po, threads, pw, pc, &
-                                  capacity, count, ps, pg)
-  end function batch
+    if (npairs > 0) pg = c_loc(gaps(1))
+    egg_batch_contacts_gaps = c_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
+                                                    options_pointer(opt), threads, pw, pc, capacity, count, ps, pg)
+  end function egg_batch_contacts_gaps
 
   ! A NUL-terminated static C string as a Fortran character value.
   function from_c_string(p) result(text)
