@@ -9,7 +9,8 @@
 // separating-axis theorem; eggs are convex).  The search, in phases
 // (newton_mtd):
 //  0. centre_line_descent, every pair: the joint Newton from the line of
-//     centres.  A separating direction, or a minimum below the sum of the
+//     centres (where s'' <= 0, the longest step downhill: joint_mtd's
+//     downhill).  A separating direction, or a minimum below the sum of the
 //     eggs' curvature floors (the only valley there: docs/definitions.md,
 //     "One valley below the curvature floor"), settles the pair: most near
 //     misses and light pairs end here, before any sample is made (in the
@@ -119,9 +120,12 @@ struct MtdResult {
 // past s'' <= 0 by a longest step downhill, a modified Newton step, halves
 // the cost of the flat faces' starts, but from their deep directions it
 // can settle in a higher valley than the nested search: 2 in 4e5 pairs of
-// K > 0.999 did, issue 24.)
+// K > 0.999 did, issue 24.)  downhill: take that step, for phase 0, whose
+// answer counts only where it is proved (a separating direction, or a
+// minimum below the curvature floors' sum: the only valley there); from
+// the line of centres of two elongated eggs crossing, s'' < 0 at the start.
 bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
-               double sn1, double c2, double sn2, const Settings &set, MtdResult *out) {
+               double sn1, double c2, double sn2, const Settings &set, bool downhill, MtdResult *out) {
     const int iterations = set.max_iter < 30 ? set.max_iter : 30;
     double last_step = 0.0;  // the last step, when not shortened
     for (int it = 0; it < iterations; ++it) {
@@ -153,8 +157,10 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
         const double B1 = M1, B2 = -M2;
         if (!(H1 < 0.0) || !(H2 > 0.0)) return false;  // not at the supports' maxima
         const double S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
-        if (!(S2 > 0.0)) return false;
-        double dphi = (-G3 + B1 * G1 / H1 + B2 * G2 / H2) / S2;
+        const bool newton = S2 > 0.0;
+        if (!newton && !downhill) return false;
+        const double descent = -G3 + B1 * G1 / H1 + B2 * G2 / H2;  // -ds/dphi, the supports kept
+        double dphi = newton ? descent / S2 : std::copysign(0.2, descent);
         double dt1 = (-G1 - M1 * dphi) / H1, dt2 = (-G2 - M2 * dphi) / H2;
         // a long step is shortened, all three alike (a trust region)
         const double longest = max2(std::fabs(dphi) / 0.2, max2(std::fabs(dt1), std::fabs(dt2)) / 0.4);
@@ -186,7 +192,7 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
             out->converged = true;
             return true;
         }
-        last_step = longest <= 1.0 ? step : 0.0;
+        last_step = newton && longest <= 1.0 ? step : 0.0;
     }
     return false;
 }
@@ -519,7 +525,7 @@ struct MtdSearch {
     void descend(const Sample &m) {
         MtdResult j;  // (joint_mtd sets every field when it converges; nested_mtd when not)
         j.evaluations = 0;
-        if (!joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, &j)) j = nested_mtd(s1, s2, T, m, set, j);
+        if (!joint_mtd(s1, s2, T, m.nc, m.ns, m.c1, m.sn1, m.c2, m.sn2, set, false, &j)) j = nested_mtd(s1, s2, T, m, set, j);
         evaluations += j.evaluations;
         if (j.depth < r.depth)
             r = j;
@@ -680,7 +686,7 @@ bool centre_line_descent(const egg_shape &s1, const egg_shape &s2, const Frame &
     *found = false;
     CentreLine st;
     if (!centre_line_start(s1, s2, T, &st)) return false;
-    *found = joint_mtd(s1, s2, T, st.nc, st.ns, st.c1, st.sn1, st.c2, st.sn2, set, r);
+    *found = joint_mtd(s1, s2, T, st.nc, st.ns, st.c1, st.sn1, st.c2, st.sn2, set, true, r);
     return *found && settles(s1, s2, r->depth);
 }
 
@@ -919,10 +925,12 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vm apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)), slack < -depth * room);
             const Vd B1 = M1, B2 = -M2;
             const Vd S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
-            Vd dphi = (-G3 + B1 * G1 / H1 + B2 * G2 / H2) / S2;
+            const Vm newton = S2 > 0.0;  // (else the longest step downhill: joint_mtd's downhill)
+            const Vd descent = -G3 + B1 * G1 / H1 + B2 * G2 / H2;
+            Vd dphi = select(newton, descent / S2, copysign_of(splat(0.2), descent));
             Vd dt1 = (-G1 - M1 * dphi) / H1, dt2 = (-G2 - M2 * dphi) / H2;
             const Vd longest = max2(abs_of(dphi) / 0.2, max2(abs_of(dt1), abs_of(dt2)) / 0.4);
-            const Vm model = all_of(all_of(H1 < 0.0, H2 > 0.0), all_of(S2 > 0.0, longest < 1e3));
+            const Vm model = all_of(all_of(H1 < 0.0, H2 > 0.0), longest < 1e3);
             const Vm shorten = longest > 1.0;
             dphi = select(shorten, dphi / longest, dphi);
             dt1 = select(shorten, dt1 / longest, dt1);
@@ -952,7 +960,7 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             L.c2[v] = select(move, c2n, L.c2[v]);
             L.sn2[v] = select(move, sn2n, L.sn2[v]);
             L.evals[v] = select(any_of(stop, move), L.evals[v] + 2.0, L.evals[v]);
-            L.last[v] = select(move, select(longest <= 1.0, step, splat(0.0)), last);
+            L.last[v] = select(move, select(all_of(newton, longest <= 1.0), step, splat(0.0)), last);
             L.state[v] = select(stop, splat(kApart),
                                 select(given_up, splat(kGivenUp),
                                        select(all_of(move, converged), splat(kConverged), L.state[v])));
