@@ -794,15 +794,49 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
 
 // The depth query, cloned as the pair query is (query.hpp), and internal
 // for the same reason: the clones' dispatcher stays out of the symbols.
+// The gap that the direction n (egg 2's frame, from egg 1 towards egg 2) of
+// a search's answer proves (docs/definitions.md, "Gaps"): the near-miss bound
+// at the two eggs' support points along it, made afresh (the answer keeps
+// no tangents); 0 where n does not separate them.
+double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns,
+                     const Settings &set) {
+    const double ux = T.r00 * nc + T.r10 * ns, uy = T.r01 * nc + T.r11 * ns;  // n in egg 1's frame
+    double c1, sn1, c2, sn2;
+    unit(s1.a * ux, s1.b * uy, &c1, &sn1);  // (started where an ellipse of the radii has them)
+    unit(-s2.a * nc, -s2.b * ns, &c2, &sn2);
+    const Support w1 = support_of(s1, ux, uy, c1, sn1, set.tol, set.max_iter);
+    const Support w2 = support_of(s2, -nc, -ns, c2, sn2, set.tol, set.max_iter);
+    const CurvePoint p = curve_point(s1, w1.c, w1.s), q = curve_point(s2, w2.c, w2.s);
+    const double G1 = p.dx * ux + p.dy * uy, M1 = p.dx * -uy + p.dy * ux;
+    const double G2 = q.dx * nc + q.dy * ns, M2 = q.dy * nc - q.dx * ns;
+    double P1x, P1y;
+    T.apply(p.x, p.y, &P1x, &P1y);
+    const double depth = nc * (P1x - q.x) + ns * (P1y - q.y);
+    if (!(depth < 0.0 && M1 > 0.0 && M2 < 0.0)) return 0.0;
+    const double v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
+    const double rho1 = curvature_radius_ceiling(s1), rho2 = curvature_radius_ceiling(s2);
+    return proved_gap(-depth - (rho1 * (G1 * G1) * v2 + rho2 * (G2 * G2) * v1) / (v1 * v2), s1, s2);
+}
+
 EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
-                                    const egg_pose &q2, const Settings &set, egg_contact *out, bool *circles_apart) {
+                                    const egg_pose &q2, const Settings &set, egg_contact *out, bool *circles_apart,
+                                    double *gap) {
     *out = egg_contact{};
+    if (gap) *gap = 0.0;
     PairFrame f;
     const bool apart = !pair_frame(s1, q1, s2, q2, &f);
     if (circles_apart) *circles_apart = apart;
     // apart by the bounding circles or by the bounds' axes (classify.hpp: exact):
     // no search can then report an overlap, however thin the eggs
-    if (apart || axes_apart(s1, s2, f.T12)) return EGG_OK;
+    if (gap && apart) *gap = circles_gap(s1, q1, s2, q2);
+    if (apart) return EGG_OK;
+    if (gap) {
+        const double g = axes_gap(s1, s2, f.T12);  // (> 0 exactly when axes_apart holds)
+        *gap = proved_gap(g, s1, s2);
+        if (g > 0.0) return EGG_OK;
+    } else if (axes_apart(s1, s2, f.T12)) {
+        return EGG_OK;
+    }
     const PairKind kind = classify_shapes(s1, s2);
     const bool circles = kind.circles;
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
@@ -817,7 +851,10 @@ EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, con
     }
     out->status = status;
     out->iterations = evaluations;
-    if (!(r.depth > 0.0)) return status;  // a separating direction: apart
+    if (!(r.depth > 0.0)) {  // a separating direction: apart
+        if (gap) *gap = direction_gap(s1, s2, f.T12, r.nc, r.ns, set);
+        return status;
+    }
     out->touching = 1;
     out->overlap = r.depth;
     write_points(s2, q2, f, r.nc, r.ns, r.P1x, r.P1y, r.P2x, r.P2y, out);
@@ -827,8 +864,8 @@ EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, con
 }  // namespace
 
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                      const Settings &set, egg_contact *out, bool *circles_apart) {
-    return penetration_impl(s1, q1, s2, q2, set, out, circles_apart);
+                      const Settings &set, egg_contact *out, bool *circles_apart, double *gap) {
+    return penetration_impl(s1, q1, s2, q2, set, out, circles_apart, gap);
 }
 
 // ---- phase 0 in lock-step, for the batch ------------------------------------
@@ -1005,7 +1042,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
     auto one_at_a_time = [&](int k) {
         const egg_pair &p = pairs[k];
         penetration_query(sc.shapes[sc.shape_of[p.i]], sc.poses[p.i], sc.shapes[sc.shape_of[p.j]], sc.poses[p.j], set,
-                          &out[k - begin], &rejected[k - begin]);
+                          &out[k - begin], &rejected[k - begin], kGaps ? &gap[k - begin] : nullptr);
     };
     if (set.solver != EGG_SOLVER_NEWTON) {
         for (int k = begin; k < end; ++k) one_at_a_time(k);

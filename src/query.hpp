@@ -81,9 +81,10 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 
 // The true depth (minimum translation distance) and common normal
 // (penetration.cpp); status as pair_query.  *circles_apart (for the batch's
-// statistics): the bounding circles settled the pair.
+// statistics): the bounding circles settled the pair.  *gap (when asked): the
+// gap that proved the pair apart, 0 if it touches (proved_gap, query.hpp).
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
-                      const Settings &set, egg_contact *out, bool *circles_apart = nullptr);
+                      const Settings &set, egg_contact *out, bool *circles_apart = nullptr, double *gap = nullptr);
 
 // A wall, point or segment so far from the egg that their coordinates'
 // differences (or the contact's points) overflow: no answer can be formed

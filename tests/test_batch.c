@@ -232,15 +232,31 @@ static void test_batch_depth(void **state) {
     }
 }
 
+/* The largest turn between two edges of an n-gon. */
+static double largest_turn(const double *v, int n) {
+    double worst = 0.0;
+    int k;
+    for (k = 0; k < n; ++k) {
+        const double *a = &v[2 * k], *b = &v[2 * ((k + 1) % n)], *c = &v[2 * ((k + 2) % n)];
+        const double ux = b[0] - a[0], uy = b[1] - a[1], wx = c[0] - b[0], wy = c[1] - b[1];
+        worst = fmax(worst, atan2(fabs(ux * wy - uy * wx), ux * wx + uy * wy));
+    }
+    return worst;
+}
+
 /* egg_batch_contacts_gaps: egg_batch_contacts' results to the bit, and
    gaps that hold.  0 for a touching pair; for an apart one at most the
-   distance of two inscribed 2048-gons (farther apart than the eggs, by
-   about 1e-6 of the sizes), and at the depth for every 32nd at most the true distance
+   separation of two inscribed 2048-gons along their edges' normals (the
+   polygons lie inside the eggs, and a separating direction is within the
+   largest turn between two edges of an edge's normal: the separation is
+   at least the distance times the cosine of that turn), and at the depth
+   for every 32nd at most the true distance
    (minus ref_mtd's least s(n), the long-double reference, slow); and the
    pair still apart (egg_penetration_query) after moves that use 99% of the
    gap's allowance the worst way: egg j straight towards egg i, both turned.
    *share: the part of the apart pairs with a gap. */
-static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int level, double *share) {
+static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
+                       double *share) {
     const size_t m = (size_t)(np > 0 ? np : 1);
     egg_contact *c0 = (egg_contact *)malloc(m * sizeof(egg_contact)), *c1 = (egg_contact *)malloc(m * sizeof(egg_contact));
     int *w0 = (int *)malloc(m * sizeof(int)), *w1 = (int *)malloc(m * sizeof(int));
@@ -251,10 +267,10 @@ static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int 
     enum { kSides = 2048 };
     double *v1 = (double *)malloc(2 * kSides * sizeof(double)), *v2 = (double *)malloc(2 * kSides * sizeof(double));
     assert_int_equal(egg_batch_contacts(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np, level,
-                                        NULL, 1, w0, c0, np, &n0, &st0),
+                                        opt, 1, w0, c0, np, &n0, &st0),
                      EGG_OK);
     assert_int_equal(egg_batch_contacts_gaps(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
-                                             level, NULL, 2, w1, c1, np, &n1, &st1, gaps),
+                                             level, opt, 2, w1, c1, np, &n1, &st1, gaps),
                      EGG_OK);
     assert_int_equal(n0, n1);
     assert_memory_equal(c0, c1, (size_t)n0 * sizeof(egg_contact));
@@ -275,7 +291,7 @@ static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int 
         if (g == 0.0) continue;
         polygon_place(s1, q1, kSides, v1);
         polygon_place(s2, q2, kSides, v2);
-        poly = -polygon_mtd(v1, v2, kSides, dir, mid);
+        poly = -polygon_mtd(v1, v2, kSides, dir, mid) / cos(fmax(largest_turn(v1, kSides), largest_turn(v2, kSides)));
         if (!(g <= poly)) fail_msg("pair %d: gap %.17g above the polygons' distance %.17g", k, g, poly);
         if (level == EGG_LEVEL_DEPTH && with_gap % 32 == 0) {
             ref_egg e1, e2;
@@ -329,11 +345,20 @@ static void test_batch_gaps(void **state) {
                          EGG_OK);
         for (l = 0; l < 3; ++l) {
             double share = 0.0;
-            check_gaps(&sc, p, np, levels[l], &share);
+            check_gaps(&sc, p, np, levels[l], NULL, &share);
             print_message("gaps: scene %d, level %d, %d pairs: %.3f of the apart ones have a gap\n", (int)i,
                           levels[l], np, share);
             if (levels[l] == EGG_LEVEL_DEPTH) assert_true(share > 0.95);
             else assert_true(share > 0.3);
+        }
+        if (i == 0) {
+            /* the GSL solver's depth: every pair one at a time, its gap from
+               its answer's direction when no bound settles it */
+            egg_options gsl = options_with(EGG_SOLVER_GSL);
+            double share = 0.0;
+            check_gaps(&sc, p, np, EGG_LEVEL_DEPTH, &gsl, &share);
+            print_message("gaps: scene 0, the GSL depth: %.3f of the apart ones have a gap\n", share);
+            assert_true(share > 0.95);
         }
         free(p);
         scene_free(&sc);
