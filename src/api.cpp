@@ -63,8 +63,18 @@ bool read_scene(int n, const egg_shape *shapes, int nshapes, const int *shape_of
     if (n < 0 || (n > 0 && (!shapes || nshapes < 1 || !shape_of || !poses))) return false;
     for (int k = 0; k < nshapes && n > 0; ++k)
         if (!egg::shape_valid(&shapes[k])) return false;
-    for (int i = 0; i < n; ++i)
-        if (shape_of[i] < 0 || shape_of[i] >= nshapes || !finite_pose(&poses[i])) return false;
+    // Without a branch per particle (every step of a DEM code reads them
+    // all): an index out of range sets a bit, and x - x is 0 exactly when x
+    // is finite (NaN for an Inf or a NaN), so the sum stays 0 only if all are
+    // (the library is built without -ffast-math, which would fold x - x to 0).
+    unsigned out_of_range = 0;
+    double probe = 0.0;
+    for (int i = 0; i < n; ++i) {
+        out_of_range |= static_cast<unsigned>(shape_of[i]) >= static_cast<unsigned>(nshapes);
+        const egg_pose &q = poses[i];
+        probe += (q.x - q.x) + (q.y - q.y) + (q.theta - q.theta);
+    }
+    if (out_of_range || probe != 0.0) return false;
     *sc = egg::Scene{shapes, shape_of, poses, n};
     return true;
 }
@@ -177,10 +187,13 @@ int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const i
         !read_options(opt, &set) ||
         !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
         return EGG_EINVAL;
+    unsigned bad_pair = 0;  // (as the poses: no branch per pair)
     for (int k = 0; k < npairs; ++k) {
         const egg_pair &p = pairs[k];
-        if (p.i < 0 || p.i >= n || p.j < 0 || p.j >= n || p.i == p.j) return EGG_EINVAL;
+        bad_pair |= (static_cast<unsigned>(p.i) >= static_cast<unsigned>(n)) |
+                    (static_cast<unsigned>(p.j) >= static_cast<unsigned>(n)) | (p.i == p.j);
     }
+    if (bad_pair) return EGG_EINVAL;
     const egg::BatchOut out{which, contacts, capacity, count, stats, gaps};
     const egg::Level lv = level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching
                         : level == EGG_LEVEL_DEPTH  ? egg::Level::kDepth
