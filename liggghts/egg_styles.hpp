@@ -107,10 +107,10 @@ private:
     std::vector<egg_contact> contacts_;
     std::vector<PairForce> forces_;
     // per neighbour-list entry (i, j), the gap egg_batch_contacts_gaps proved
-    // and x_j - x_i and the two angles then: while they have moved less, the
-    // pair is still apart (docs/definitions.md, "Gaps")
+    // and x_j - x_i and the two angles then, and the eggs' rbound: while they
+    // have moved less, the pair is still apart (docs/definitions.md, "Gaps")
     struct Apart {
-        double gap, ox, oy, theta_i, theta_j;
+        double gap, ox, oy, theta_i, theta_j, reach_i, reach_j;
     };
     struct Entry {
         int e, i;  // a candidate pair's neighbour-list entry, and its i
@@ -118,7 +118,6 @@ private:
     std::vector<Apart> apart_;
     std::vector<Entry> entry_;   // by candidate pair
     std::vector<double> gaps_;   // by candidate pair
-    std::vector<double> reach_;  // per atom: its shape's rbound
     int neighbours_ = 0, skipped_ = 0;
     int ncontacts_ = 0;
     int contact_count_ = 0;

@@ -271,34 +271,38 @@ void PairEgg::contacts()
     const double *th = theta();
     poses_.resize(nall);
     shape_of_.resize(nall);
-    reach_.resize(nall);
+    egg_pose *const poses = poses_.data();
     for (int i = 0; i < nall; i++) {
-        poses_[i].x = x[i][0];
-        poses_[i].y = x[i][1];
-        poses_[i].theta = th[i];
+        poses[i].x = x[i][0];
+        poses[i].y = x[i][1];
+        poses[i].theta = th[i];
         shape_of_[i] = type[i] - 1;
-        reach_[i] = shapes_[type[i] - 1].rbound;
     }
     // gaps hold while the list does: a new list (or a run's set-up) starts afresh
     int entries = 0;
     for (int ii = 0; ii < list->inum; ii++) entries += list->numneigh[list->ilist[ii]];
     if (neighbor->ago == 0 || update->setupflag || !skip_apart_ || static_cast<int>(apart_.size()) != entries)
-        apart_.assign(entries, Apart{0.0, 0.0, 0.0, 0.0, 0.0});
+        apart_.assign(entries, Apart{});
     pairs_.clear();
     entry_.clear();
+    const Apart *const apart = apart_.data();
     for (int ii = 0, e = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         const int *jlist = list->firstneigh[i];
-        const double xi = x[i][0], yi = x[i][1], ti = th[i], ri = reach_[i];
-        for (int jj = 0; jj < list->numneigh[i]; jj++, e++) {
+        const double xi = poses[i].x, yi = poses[i].y, ti = poses[i].theta;
+        const int nj = list->numneigh[i];
+        for (int jj = 0; jj < nj; jj++, e++) {
             const int j = jlist[jj] & NEIGHMASK;
-            const Apart &a = apart_[e];
+            const Apart &a = apart[e];
             // how far a point of either egg can have moved since the gap was
             // proved (|dx| + |dy| is at least the offset's change)
-            if (a.gap > 0.0 && std::fabs(x[j][0] - xi - a.ox) + std::fabs(x[j][1] - yi - a.oy) +
-                                       ri * std::fabs(ti - a.theta_i) + reach_[j] * std::fabs(th[j] - a.theta_j) <
-                                   a.gap)
-                continue;
+            if (a.gap > 0.0) {
+                const egg_pose &qj = poses[j];
+                if (std::fabs(qj.x - xi - a.ox) + std::fabs(qj.y - yi - a.oy) + a.reach_i * std::fabs(ti - a.theta_i) +
+                        a.reach_j * std::fabs(qj.theta - a.theta_j) <
+                    a.gap)
+                    continue;
+            }
             if (tag[i] == tag[j]) stop_one(lmp, FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
             egg_pair p;
             p.i = tag[i] < tag[j] ? i : j;
@@ -329,7 +333,9 @@ void PairEgg::contacts()
     for (int k = 0; k < npairs && skip_apart_; k++) {
         const egg_pair &p = pairs_[k];
         const int i = entry_[k].i, j = i == p.i ? p.j : p.i;  // (the list's order)
-        apart_[entry_[k].e] = Apart{gaps_[k], x[j][0] - x[i][0], x[j][1] - x[i][1], th[i], th[j]};
+        const egg_pose &qi = poses[i], &qj = poses[j];
+        apart_[entry_[k].e] = Apart{gaps_[k], qj.x - qi.x, qj.y - qi.y, qi.theta, qj.theta,
+                                    shapes_[shape_of_[i]].rbound, shapes_[shape_of_[j]].rbound};
     }
     neighbours_ = entries;
     skipped_ = entries - npairs;

@@ -886,6 +886,7 @@ constexpr double kDescending = 0.0;
 constexpr double kApart = 1.0;      // the near-miss stop: the result is written
 constexpr double kConverged = 2.0;  // the last step's points still to compute
 constexpr double kGivenUp = 3.0;    // joint_mtd's false: the one-at-a-time query
+constexpr double kRiding = 4.0;     // apart (written); descends on for a wider gap while its group works
 
 struct DepthLanes {
     // per lane: the shapes, egg 1's frame into egg 2's, the curvature ceilings
@@ -998,7 +999,30 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             L.sn2[v] = select(move, sn2n, L.sn2[v]);
             L.evals[v] = select(any_of(stop, move), L.evals[v] + 2.0, L.evals[v]);
             L.last[v] = select(move, select(all_of(newton, longest <= 1.0), step, splat(0.0)), last);
-            L.state[v] = select(stop, splat(kApart),
+            if constexpr (kGaps) {
+                // a lane proved apart rides on with its group's steps (free:
+                // the vectors compute every lane), keeping the widest gap
+                // proved on its way (the depth there, for the gap alone);
+                // its evaluations stay those of the stop
+                const Vm riding = L.state[v] == kRiding;
+                if (any_lane(riding)) {
+                    const Vm wider = all_of(all_of(riding, apart),
+                                            -depth - slack / room > -L.depth[v] - L.slack[v] / L.room[v]);
+                    L.depth[v] = select(wider, depth, L.depth[v]);
+                    L.slack[v] = select(wider, slack, L.slack[v]);
+                    L.room[v] = select(wider, room, L.room[v]);
+                    const Vm ride = all_of(riding, all_of(model, not_of(converged)));
+                    L.nc[v] = select(ride, ncn, L.nc[v]);
+                    L.ns[v] = select(ride, nsn, L.ns[v]);
+                    L.c1[v] = select(ride, c1n, L.c1[v]);
+                    L.sn1[v] = select(ride, sn1n, L.sn1[v]);
+                    L.c2[v] = select(ride, c2n, L.c2[v]);
+                    L.sn2[v] = select(ride, sn2n, L.sn2[v]);
+                    L.last[v] = select(ride, select(all_of(newton, longest <= 1.0), step, splat(0.0)), L.last[v]);
+                    L.state[v] = select(all_of(riding, not_of(ride)), splat(kApart), L.state[v]);
+                }
+            }
+            L.state[v] = select(stop, splat(kGaps ? kRiding : kApart),
                                 select(given_up, splat(kGivenUp),
                                        select(all_of(move, converged), splat(kConverged), L.state[v])));
             any = any || any_lane(L.state[v] == kDescending);
