@@ -70,17 +70,8 @@ Route prepare(const Scene &sc, const egg_pair &p, const Settings &set, Level lev
     const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
     *rejected = !frame_from_angles(s1, q1, s2, q2, angles.of(p.i), angles.of(p.j), &w.f);
     // (apart by the circles or the axes: not touching, out stays zero)
-    if (*rejected) {
-        if (gap) *gap = circles_gap(s1, q1, s2, q2);
-        return Route::kSettled;
-    }
-    if (gap) {
-        const double g = axes_gap(s1, s2, w.f.T12);  // (> 0 exactly when axes_apart holds)
-        *gap = proved_gap(g, s1, s2);
-        if (g > 0.0) return Route::kSettled;
-    } else if (axes_apart(s1, s2, w.f.T12)) {
-        return Route::kSettled;
-    }
+    if (gap && *rejected) *gap = circles_gap(s1, q1, s2, q2);
+    if (*rejected || axes_settle(s1, s2, w.f.T12, gap)) return Route::kSettled;
     w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);
     if (!on_common_path(w.c)) return Route::kOneAtATime;
     w.s1 = &s1;

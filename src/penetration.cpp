@@ -829,14 +829,7 @@ EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, con
     // apart by the bounding circles or by the bounds' axes (classify.hpp: exact):
     // no search can then report an overlap, however thin the eggs
     if (gap && apart) *gap = circles_gap(s1, q1, s2, q2);
-    if (apart) return EGG_OK;
-    if (gap) {
-        const double g = axes_gap(s1, s2, f.T12);  // (> 0 exactly when axes_apart holds)
-        *gap = proved_gap(g, s1, s2);
-        if (g > 0.0) return EGG_OK;
-    } else if (axes_apart(s1, s2, f.T12)) {
-        return EGG_OK;
-    }
+    if (apart || axes_settle(s1, s2, f.T12, gap)) return EGG_OK;
     const PairKind kind = classify_shapes(s1, s2);
     const bool circles = kind.circles;
     const MtdResult r = circles ? circles_mtd(s1, s2, f.T12)
@@ -1115,13 +1108,11 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         rejected[k - begin] = apart;
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
-        if constexpr (kGaps) {
-            const double g = apart ? circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]) : axes_gap(s1, s2, f.T12);
-            gap[k - begin] = apart ? g : proved_gap(g, s1, s2);
-            if (apart || g > 0.0) continue;
-        } else if (apart || axes_apart(s1, s2, f.T12)) {
+        if (apart) {
+            if constexpr (kGaps) gap[k - begin] = circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]);
             continue;
         }
+        if (axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) continue;
         CentreLine st;
         if (both_circles(s1, s2) || !centre_line_start(s1, s2, f.T12, &st)) {
             one_at_a_time(k);

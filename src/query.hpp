@@ -215,6 +215,15 @@ inline double circles_gap(const egg_shape &s1, const egg_pose &q1, const egg_sha
     return proved_gap(norm2(q1.x - q2.x, q1.y - q2.y) - (s1.rcheck + s2.rcheck), s1, s2);
 }
 
+// The bounds settle a pair their circles did not (axes_apart), its gap
+// written when asked for (gap not NULL).
+inline bool axes_settle(const egg_shape &s1, const egg_shape &s2, const Frame &T12, double *gap) {
+    if (!gap) return axes_apart(s1, s2, T12);
+    const double g = axes_gap(s1, s2, T12);  // (> 0 exactly when axes_apart holds)
+    *gap = proved_gap(g, s1, s2);
+    return g > 0.0;
+}
+
 // A touching pair's contact from its particular points (level kContact):
 // overlap, normal (made continuous below a tiny overlap), global points.
 int pair_finish(const egg_shape &s1, const egg_shape &s2, const egg_pose &q2, const PairFrame &f,
