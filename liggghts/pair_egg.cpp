@@ -281,11 +281,12 @@ void PairEgg::contacts()
     // gaps hold while the list does: a new list (or a run's set-up) starts afresh
     int entries = 0;
     for (int ii = 0; ii < list->inum; ii++) entries += list->numneigh[list->ilist[ii]];
-    if (neighbor->ago == 0 || update->setupflag || !skip_apart_ || static_cast<int>(apart_.size()) != entries)
+    if (!skip_apart_) apart_.clear();
+    else if (neighbor->ago == 0 || update->setupflag || static_cast<int>(apart_.size()) != entries)
         apart_.assign(entries, Apart{});
     pairs_.clear();
     entry_.clear();
-    const Apart *const apart = apart_.data();
+    const Apart *const apart = skip_apart_ ? apart_.data() : nullptr;
     for (int ii = 0, e = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         const int *jlist = list->firstneigh[i];
@@ -293,10 +294,10 @@ void PairEgg::contacts()
         const int nj = list->numneigh[i];
         for (int jj = 0; jj < nj; jj++, e++) {
             const int j = jlist[jj] & NEIGHMASK;
-            const Apart &a = apart[e];
             // how far a point of either egg can have moved since the gap was
             // proved (|dx| + |dy| is at least the offset's change)
-            if (a.gap > 0.0) {
+            if (apart && apart[e].gap > 0.0) {
+                const Apart &a = apart[e];
                 const egg_pose &qj = poses[j];
                 if (std::fabs(qj.x - xi - a.ox) + std::fabs(qj.y - yi - a.oy) + a.reach_i * std::fabs(ti - a.theta_i) +
                         a.reach_j * std::fabs(qj.theta - a.theta_j) <
