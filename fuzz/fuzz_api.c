@@ -6,8 +6,10 @@
  * they are taken as given instead, and must be refused exactly when outside
  * the range.  It aborts on a result that breaks the contract: a NaN or Inf
  * with EGG_OK, a touching flag other than 0/1, a non-unit normal, a negative
- * overlap, or a pre-check that says "apart" for a pair the query finds
- * touching.  Crashes, sanitizer reports and hangs are libFuzzer's to catch.
+ * overlap, a pre-check that says "apart" for a pair the query finds
+ * touching, a batch's gap that is not 0 for a touching pair, or a pair
+ * that touches after a move within its gap.  Crashes, sanitizer reports
+ * and hangs are libFuzzer's to catch.
  *   make fuzz                       (a bounded run, as in CI)
  *   build/fuzz/fuzz_api fuzz/corpus (open-ended) */
 #include <math.h>
@@ -150,6 +152,31 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
             if (level == EGG_LEVEL_DEPTH && dst != EGG_EINVAL) {
                 if (nc != depth.touching || (nc == 1 && memcmp(&bc[0], &depth, sizeof depth) != 0))
                     abort(); /* the depth level is the penetration query, bit for bit */
+            }
+        }
+        {   /* the gaps' call: the batch's answer, and a gap that holds */
+            egg_contact gc[2];
+            int gw[2], gn = -1;
+            double gap = -1.0;
+            const int gst = egg_batch_contacts_gaps(2, shapes, 2, shape_of, poses, pairs, 1, level, o, 1, gw, gc, 2,
+                                                    &gn, NULL, &gap);
+            if (gst != bst || (bst != EGG_EINVAL && (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0))))
+                abort(); /* the batch's contacts, to the bit */
+            if (gst != EGG_EINVAL && (!(gap >= 0.0) || !isfinite(gap) || (gn == 1 && gap != 0.0))) abort();
+            if (gst != EGG_EINVAL && dst == EGG_OK && gap > 1e-6 * (s1.rbound + s2.rbound)) {
+                /* egg 2 moved straight at egg 1 by most of its gap: still apart */
+                const double dx = q1.x - q2.x, dy = q1.y - q2.y, d = hypot(dx, dy);
+                egg_pose m2 = q2;
+                egg_contact moved;
+                if (d > 0.0 && isfinite(d)) {
+                    m2.x += 0.99 * gap * dx / d;
+                    m2.y += 0.99 * gap * dy / d;
+                    /* the move as made (far from the origin its rounding can make it the whole gap or more);
+                       the default options: a loose tol could itself find a contact 1e-8 of the sizes away */
+                    if (hypot(m2.x - q2.x, m2.y - q2.y) < gap &&
+                        egg_penetration_query(&s1, &q1, &s2, &m2, NULL, &moved) == EGG_OK && moved.touching)
+                        abort();
+                }
             }
         }
     }

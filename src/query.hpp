@@ -6,6 +6,7 @@
 #include "eggcontact.h"
 #include "pair.hpp"
 
+#include <cfloat>
 #include <cmath>
 
 // The pair, depth and wall queries and the batch's chunks are compiled twice
@@ -210,9 +211,13 @@ inline double proved_gap(double gap, const egg_shape &s1, const egg_shape &s2) {
 }
 
 // The gap between the bounding circles of a pair they settle (rcheck is at
-// least rbound).
+// least rbound).  Scaled before squaring, and at most the largest double:
+// centres 1e200 apart (or with a difference beyond it) have a finite gap,
+// as true as a smaller one.
 inline double circles_gap(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2) {
-    return proved_gap(norm2(q1.x - q2.x, q1.y - q2.y) - (s1.rcheck + s2.rcheck), s1, s2);
+    const double ax = std::fabs(q1.x - q2.x), ay = std::fabs(q1.y - q2.y), m = max2(ax, ay);
+    const double d = m > 0.0 ? m * std::sqrt((ax / m) * (ax / m) + (ay / m) * (ay / m)) : 0.0;
+    return proved_gap(min2(d, DBL_MAX) - (s1.rcheck + s2.rcheck), s1, s2);
 }
 
 // The bounds settle a pair their circles did not (axes_apart), its gap

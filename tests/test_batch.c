@@ -544,6 +544,19 @@ static void test_bad_input(void **state) {
                                                  NULL, gaps),
                          EGG_OK);
         assert_true(gaps[0] == 0.0 && gaps[1] > 0.0); /* 0-1 touch; 1-2 are about 0.3 apart */
+        /* centres whose distance squared overflows, and whose difference
+           does: a finite gap (fuzz/corpus has the input that found it) */
+        q[2].x = 1e200;
+        assert_int_equal(egg_batch_contacts_gaps(3, sh, 2, of, q, pr, 2, EGG_LEVEL_CONTACT, NULL, 1, NULL, c, 4, &count,
+                                                 NULL, gaps),
+                         EGG_OK);
+        assert_true(isfinite(gaps[1]) && gaps[1] > 9e199);
+        q[1].x = -1.7e308;
+        q[2].x = 1.7e308;
+        assert_int_equal(egg_batch_contacts_gaps(3, sh, 2, of, q, pr, 2, EGG_LEVEL_DEPTH, NULL, 1, NULL, c, 4, &count,
+                                                 NULL, gaps),
+                         EGG_OK);
+        assert_true(isfinite(gaps[1]) && gaps[1] > 1e308);
     }
 }
 
