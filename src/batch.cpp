@@ -107,7 +107,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
         ch.out[slot] = egg_contact{};
-        ch.gap[slot] = 0.0;  // (a search's miss proves no gap)
+        if (gaps) ch.gap[slot] = 0.0;  // (a search's miss proves no gap)
         const Route route = prepare(sc, pairs[k], set, level, angles, ch.work[slot], &ch.rejected[slot],
                                     gaps ? &ch.gap[slot] : nullptr);
         if (route == Route::kOneAtATime) one_at_a_time(slot);

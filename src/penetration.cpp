@@ -109,6 +109,22 @@ struct MtdResult {
     bool converged;
 };
 
+// The near-miss bound at two boundary points facing a direction n (joint_mtd's
+// names: G the tangent's part along n, M across it; M1 > 0, M2 < 0): each
+// point lies below its egg's support along n by at most rho sin^2 theta, rho
+// the curvature ceiling, so s(n) <= n.(P1 - P2) + slack / room.  (No division:
+// callers compare slack with room times a depth.)  For the scalar search, the
+// lanes and the gaps alike (docs/definitions.md, "Gaps").
+template <class T>
+struct NearMiss {
+    T slack, room;
+};
+template <class T>
+inline NearMiss<T> near_miss(T G1, T M1, T G2, T M2, T rho1, T rho2) {
+    const T v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;  // |p'|^2, |q'|^2
+    return NearMiss<T>{rho1 * (G1 * G1) * v2 + rho2 * (G2 * G2) * v1, v1 * v2};
+}
+
 // Newton on (phi, t1, t2) together: the two support conditions (each
 // tangent perpendicular to n) and s'(phi) = 0, from a sample's direction and
 // support points.  The Jacobian is an arrow: eliminating t1 and t2 leaves
@@ -146,9 +162,9 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
         // points face the direction, cos theta > 0.)  The depth reported is
         // this point's s; the true one lies between it and 0.
         if (depth < 0.0 && M1 > 0.0 && M2 < 0.0) {
-            const double v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;  // (no division: the test times v1 v2)
-            const double rho1 = curvature_radius_ceiling(s1), rho2 = curvature_radius_ceiling(s2);
-            if (rho1 * (G1 * G1) * v2 + rho2 * (G2 * G2) * v1 < -depth * (v1 * v2)) {
+            const NearMiss<double> b =
+                near_miss(G1, M1, G2, M2, curvature_radius_ceiling(s1), curvature_radius_ceiling(s2));
+            if (b.slack < -depth * b.room) {
                 *out = MtdResult{nc, ns, depth, P1x, P1y, q.x, q.y, out->evaluations + 2, true};
                 return true;
             }
@@ -813,9 +829,8 @@ double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, d
     T.apply(p.x, p.y, &P1x, &P1y);
     const double depth = nc * (P1x - q.x) + ns * (P1y - q.y);
     if (!(depth < 0.0 && M1 > 0.0 && M2 < 0.0)) return 0.0;
-    const double v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
-    const double rho1 = curvature_radius_ceiling(s1), rho2 = curvature_radius_ceiling(s2);
-    return proved_gap(-depth - (rho1 * (G1 * G1) * v2 + rho2 * (G2 * G2) * v1) / (v1 * v2), s1, s2);
+    const NearMiss<double> b = near_miss(G1, M1, G2, M2, curvature_radius_ceiling(s1), curvature_radius_ceiling(s2));
+    return proved_gap(-depth - b.slack / b.room, s1, s2);
 }
 
 EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
@@ -951,8 +966,8 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
             const Vd Dx = P1x - q.x, Dy = P1y - q.y;
             const Vd depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
-            const Vd v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
-            const Vd slack = L.rho1[v] * (G1 * G1) * v2 + L.rho2[v] * (G2 * G2) * v1, room = v1 * v2;
+            const NearMiss<Vd> b = near_miss(G1, M1, G2, M2, L.rho1[v], L.rho2[v]);
+            const Vd slack = b.slack, room = b.room;
             const Vm apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)), slack < -depth * room);
             const Vd B1 = M1, B2 = -M2;
             const Vd S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
@@ -991,12 +1006,15 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             L.c2[v] = select(move, c2n, L.c2[v]);
             L.sn2[v] = select(move, sn2n, L.sn2[v]);
             L.evals[v] = select(any_of(stop, move), L.evals[v] + 2.0, L.evals[v]);
-            L.last[v] = select(move, select(all_of(newton, longest <= 1.0), step, splat(0.0)), last);
+            const Vd next_last = select(all_of(newton, longest <= 1.0), step, splat(0.0));
+            L.last[v] = select(move, next_last, last);
             if constexpr (kGaps) {
                 // a lane proved apart rides on with its group's steps (free:
                 // the vectors compute every lane), keeping the widest gap
                 // proved on its way (the depth there, for the gap alone);
-                // its evaluations stay those of the stop
+                // its evaluations stay those of the stop (its own selects
+                // in this branch: one set shared with `move` cost the gaps
+                // batch 2% of its instructions)
                 const Vm riding = L.state[v] == kRiding;
                 if (any_lane(riding)) {
                     const Vm wider = all_of(all_of(riding, apart),
@@ -1011,7 +1029,7 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
                     L.sn1[v] = select(ride, sn1n, L.sn1[v]);
                     L.c2[v] = select(ride, c2n, L.c2[v]);
                     L.sn2[v] = select(ride, sn2n, L.sn2[v]);
-                    L.last[v] = select(ride, select(all_of(newton, longest <= 1.0), step, splat(0.0)), L.last[v]);
+                    L.last[v] = select(ride, next_last, L.last[v]);
                     L.state[v] = select(all_of(riding, not_of(ride)), splat(kApart), L.state[v]);
                 }
             }
@@ -1041,10 +1059,10 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
         const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
         const Vd G1 = p.dx * ux + p.dy * uy, M1 = p.dx * -uy + p.dy * ux;
         const Vd G2 = q.dx * nc + q.dy * ns, M2 = q.dy * nc - q.dx * ns;
-        const Vd v1 = G1 * G1 + M1 * M1, v2 = G2 * G2 + M2 * M2;
+        const NearMiss<Vd> b = near_miss(G1, M1, G2, M2, L.rho1[v], L.rho2[v]);
         const Vm faces = all_of(all_of(done, L.depth[v] < 0.0), all_of(M1 > 0.0, M2 < 0.0));
-        L.slack[v] = select(faces, L.rho1[v] * (G1 * G1) * v2 + L.rho2[v] * (G2 * G2) * v1, L.slack[v]);
-        L.room[v] = select(faces, v1 * v2, L.room[v]);
+        L.slack[v] = select(faces, b.slack, L.slack[v]);
+        L.room[v] = select(faces, b.room, L.room[v]);
     }
 }
 
