@@ -106,17 +106,19 @@ private:
     std::vector<int> which_;
     std::vector<egg_contact> contacts_;
     std::vector<PairForce> forces_;
-    // per neighbour-list entry (i, j), the gap egg_batch_contacts_gaps proved
-    // and x_j - x_i and the two angles then, and the eggs' rbound: while they
-    // have moved less, the pair is still apart (docs/definitions.md, "Gaps")
-    struct Apart {
-        double gap, ox, oy, theta_i, theta_j, reach_i, reach_j;
-    };
+    // Gaps (docs/definitions.md, "Gaps"): path_[i] bounds how far any point
+    // of egg i has moved since the gaps were last dropped (the sum of its
+    // steps' |dc| + rbound |dtheta|), and expiry_[e], per neighbour-list
+    // entry, is the gap egg_batch_contacts_gaps proved plus the two eggs'
+    // paths then: while path_i + path_j stays below it, the pair has moved
+    // less than its gap and is still apart (0: no gap, never skipped).
+    std::vector<double> path_;    // by local and ghost atom
+    std::vector<double> expiry_;  // by neighbour-list entry
+    int path_steps_ = 0;          // steps since the paths were last zeroed
     struct Entry {
-        int e, i;  // a candidate pair's neighbour-list entry, and its i
+        int e, i, j;  // a candidate's neighbour-list entry and atoms, in the list's order
     };
-    std::vector<Apart> apart_;
-    std::vector<Entry> entry_;   // by candidate pair
+    std::vector<Entry> entry_;   // by candidate, then by candidate pair
     std::vector<double> gaps_;   // by candidate pair
     int neighbours_ = 0, skipped_ = 0;
     int ncontacts_ = 0;

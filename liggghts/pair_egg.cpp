@@ -256,6 +256,16 @@ double PairEgg::init_one(int i, int j)
     return shapes_[i - 1].rcheck + shapes_[j - 1].rcheck;
 }
 
+namespace {
+// The paths are summed step by step in doubles: over at most kPathSteps
+// steps their rounding stays below 4 (kPathSteps + 4) 2^-53 < 1e-12 of
+// them, so a skip test that first scales them up by kPathUp cannot round a
+// pair that has moved by its gap into one still apart (the gap's own
+// rounding is the library's margin, docs/definitions.md, "Gaps").
+constexpr int kPathSteps = 1024;
+constexpr double kPathUp = 1.0 + 1e-12;
+}  // namespace
+
 // The touching pairs of this rank's neighbour list: every pair is handed to
 // the library with the lower atom ID first, so that the two ranks that see a
 // pair across their boundary compute it to the same bits.  A neighbour that
@@ -269,50 +279,60 @@ void PairEgg::contacts()
     const int *type = atom->type;
     const tagint *tag = atom->tag;
     const double *th = theta();
+    int entries = 0;
+    for (int ii = 0; ii < list->inum; ii++) entries += list->numneigh[list->ilist[ii]];
+    // gaps hold while the list does (atom indices stay put until it is
+    // rebuilt): a new list, a run's set-up and a long-lived list's
+    // kPathSteps-th step start afresh
+    const bool fresh = neighbor->ago == 0 || update->setupflag || path_steps_ >= kPathSteps ||
+                       static_cast<int>(path_.size()) != nall || static_cast<int>(expiry_.size()) != entries;
     poses_.resize(nall);
     shape_of_.resize(nall);
     egg_pose *const poses = poses_.data();
+    if (fresh) {
+        path_.assign(nall, 0.0);
+        expiry_.assign(entries, 0.0);
+        path_steps_ = 0;
+    } else if (skip_apart_) {
+        // poses_ still holds the last step's
+        double *const path = path_.data();
+        for (int i = 0; i < nall; i++) {
+            const double dx = x[i][0] - poses[i].x, dy = x[i][1] - poses[i].y;
+            path[i] += std::sqrt(dx * dx + dy * dy) + shapes_[shape_of_[i]].rbound * std::fabs(th[i] - poses[i].theta);
+        }
+        path_steps_++;
+    }
     for (int i = 0; i < nall; i++) {
         poses[i].x = x[i][0];
         poses[i].y = x[i][1];
         poses[i].theta = th[i];
         shape_of_[i] = type[i] - 1;
     }
-    // gaps hold while the list does: a new list (or a run's set-up) starts afresh
-    int entries = 0;
-    for (int ii = 0; ii < list->inum; ii++) entries += list->numneigh[list->ilist[ii]];
-    if (!skip_apart_) apart_.clear();
-    else if (neighbor->ago == 0 || update->setupflag || static_cast<int>(apart_.size()) != entries)
-        apart_.assign(entries, Apart{});
-    pairs_.clear();
-    entry_.clear();
-    const Apart *const apart = skip_apart_ ? apart_.data() : nullptr;
+    // the candidates, without a branch per entry: in a gas most entries are
+    // left out, and which is unpredictable (gaps no: every expiry stays 0)
+    if (static_cast<int>(entry_.size()) < entries) entry_.resize(entries);
+    Entry *const cand = entry_.data();
+    const double *const path = path_.data();
+    const double *const expiry = expiry_.data();
+    int npairs = 0;
     for (int ii = 0, e = 0; ii < list->inum; ii++) {
         const int i = list->ilist[ii];
         const int *jlist = list->firstneigh[i];
-        const double xi = poses[i].x, yi = poses[i].y, ti = poses[i].theta;
+        const double path_i = path[i];
         const int nj = list->numneigh[i];
         for (int jj = 0; jj < nj; jj++, e++) {
             const int j = jlist[jj] & NEIGHMASK;
-            // how far a point of either egg can have moved since the gap was
-            // proved (|dx| + |dy| is at least the offset's change)
-            if (apart && apart[e].gap > 0.0) {
-                const Apart &a = apart[e];
-                const egg_pose &qj = poses[j];
-                if (std::fabs(qj.x - xi - a.ox) + std::fabs(qj.y - yi - a.oy) + a.reach_i * std::fabs(ti - a.theta_i) +
-                        a.reach_j * std::fabs(qj.theta - a.theta_j) <
-                    a.gap)
-                    continue;
-            }
-            if (tag[i] == tag[j]) stop_one(lmp, FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
-            egg_pair p;
-            p.i = tag[i] < tag[j] ? i : j;
-            p.j = tag[i] < tag[j] ? j : i;
-            pairs_.push_back(p);
-            entry_.push_back(Entry{e, i});
+            cand[npairs] = Entry{e, i, j};
+            npairs += !((path_i + path[j]) * kPathUp < expiry[e]);
         }
     }
-    const int npairs = static_cast<int>(pairs_.size());
+    pairs_.resize(npairs);
+    for (int k = 0; k < npairs; k++) {
+        const int i = cand[k].i, j = cand[k].j;
+        if (tag[i] == tag[j]) stop_one(lmp, FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
+        pairs_[k].i = tag[i] < tag[j] ? i : j;
+        pairs_[k].j = tag[i] < tag[j] ? j : i;
+    }
     // grown, never shrunk: value-initialising them every step would cost more
     // than the contacts of a granular gas
     if (static_cast<int>(contacts_.size()) < npairs) {
@@ -331,13 +351,11 @@ void PairEgg::contacts()
                                 egg_strerror(status) + " (a position or angle not finite?)";
         stop_one(lmp, FLERR, msg);
     }
-    for (int k = 0; k < npairs && skip_apart_; k++) {
-        const egg_pair &p = pairs_[k];
-        const int i = entry_[k].i, j = i == p.i ? p.j : p.i;  // (the list's order)
-        const egg_pose &qi = poses[i], &qj = poses[j];
-        apart_[entry_[k].e] = Apart{gaps_[k], qj.x - qi.x, qj.y - qi.y, qi.theta, qj.theta,
-                                    shapes_[shape_of_[i]].rbound, shapes_[shape_of_[j]].rbound};
-    }
+    if (skip_apart_)
+        for (int k = 0; k < npairs; k++) {
+            const Entry &c = cand[k];
+            expiry_[c.e] = gaps_[k] > 0.0 ? gaps_[k] + (path[c.i] + path[c.j]) : 0.0;
+        }
     neighbours_ = entries;
     skipped_ = entries - npairs;
     ncontacts_ = count;
