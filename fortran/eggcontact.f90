@@ -32,6 +32,8 @@ module eggcontact
   integer(c_int), parameter, public :: EGG_MAX_ITER_LIMIT = 100000
   ! the range of shapes egg_shape_init accepts: max(a/b, b/a) and K at most these
   real(c_double), parameter, public :: EGG_MAX_ASPECT = 1d4, EGG_MAX_K = 1d0 - 1d-9
+  ! the doubles of one pair's hint (egg_batch_contacts_hinted)
+  integer(c_int), parameter, public :: EGG_HINT_DOUBLES = 6
 
   type, bind(C), public :: egg_shape
     real(c_double) :: a, b, K
@@ -76,7 +78,7 @@ module eggcontact
 
   public :: egg_shape_init, egg_shape_metrics, egg_options_default, egg_precheck, egg_touching, &
             egg_contact_query, egg_penetration_query, egg_wall_query, egg_point_query, egg_segment_query, &
-            egg_broad_phase, egg_batch_contacts, egg_batch_contacts_gaps, egg_strerror, &
+            egg_broad_phase, egg_batch_contacts, egg_batch_contacts_gaps, egg_batch_contacts_hinted, egg_strerror, &
             egg_version_string
 
   ! The queries whose options may be NULL: each name is generic over a call
@@ -215,6 +217,20 @@ module eggcontact
       integer(c_int), intent(out) :: count
       integer(c_int) :: c_batch_contacts_gaps
     end function c_batch_contacts_gaps
+
+    function c_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
+                                     contacts, capacity, count, stats, gaps, hints) &
+        bind(C, name="egg_batch_contacts_hinted")
+      import :: egg_shape, egg_pose, egg_pair, c_ptr, c_int
+      integer(c_int), value :: n, nshapes, npairs, level, threads, capacity
+      type(egg_shape), intent(in) :: shapes(*)
+      integer(c_int), intent(in) :: shape_of(*)
+      type(egg_pose), intent(in) :: poses(*)
+      type(egg_pair), intent(in) :: pairs(*)
+      type(c_ptr), value :: opt, which, contacts, stats, gaps, hints
+      integer(c_int), intent(out) :: count
+      integer(c_int) :: c_batch_contacts_hinted
+    end function c_batch_contacts_hinted
 
     function c_strerror(status) bind(C, name="egg_strerror")
       import :: c_ptr, c_int
@@ -408,6 +424,40 @@ contains
     egg_batch_contacts_gaps = c_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
                                                     options_pointer(opt), threads, pw, pc, capacity, count, ps, pg)
   end function egg_batch_contacts_gaps
+
+  ! egg_batch_contacts_gaps, warm-started by hints(:, k), pair k's hint
+  ! (EGG_HINT_DOUBLES by npairs, all zero for none), read and rewritten
+  ! (README, "Skipping pairs that are still apart").
+  function egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
+                                     contacts, capacity, count, stats, gaps, hints)
+    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
+    type(egg_shape), intent(in) :: shapes(*)
+    integer(c_int), intent(in) :: shape_of(*)
+    type(egg_pose), intent(in) :: poses(*)
+    type(egg_pair), intent(in) :: pairs(*)
+    type(egg_options), intent(in), optional, target :: opt
+    integer(c_int), intent(inout), optional, target :: which(*)
+    type(egg_contact), intent(inout), optional, target :: contacts(*)
+    integer(c_int), intent(out) :: count
+    type(egg_batch_stats), intent(inout), optional, target :: stats
+    real(c_double), intent(inout), target :: gaps(*)
+    real(c_double), intent(inout), target :: hints(EGG_HINT_DOUBLES, *)
+    integer(c_int) :: egg_batch_contacts_hinted
+    type(c_ptr) :: pw, pc, ps, pg, ph
+    pw = c_null_ptr
+    pc = c_null_ptr
+    ps = c_null_ptr
+    pg = c_null_ptr
+    ph = c_null_ptr
+    if (present(which) .and. capacity > 0) pw = c_loc(which(1))
+    if (present(contacts) .and. capacity > 0) pc = c_loc(contacts(1))
+    if (present(stats)) ps = c_loc(stats)
+    if (npairs > 0) pg = c_loc(gaps(1))
+    if (npairs > 0) ph = c_loc(hints(1, 1))
+    egg_batch_contacts_hinted = c_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
+                                                        options_pointer(opt), threads, pw, pc, capacity, count, ps, &
+                                                        pg, ph)
+  end function egg_batch_contacts_hinted
 
   ! A NUL-terminated static C string as a Fortran character value.
   function from_c_string(p) result(text)

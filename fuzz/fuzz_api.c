@@ -30,6 +30,21 @@ typedef struct input {
                              all bits: metrics (slow) */
 } input;
 
+/* A gap that holds: egg 2 moved straight at egg 1 by most of it, still apart. */
+static void check_gap(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, const egg_pose *q2, double gap) {
+    const double dx = q1->x - q2->x, dy = q1->y - q2->y, d = hypot(dx, dy);
+    egg_pose m2 = *q2;
+    egg_contact moved;
+    if (!(d > 0.0 && isfinite(d))) return;
+    m2.x += 0.99 * gap * dx / d;
+    m2.y += 0.99 * gap * dy / d;
+    /* the move as made (far from the origin its rounding can make it the whole gap or more); the
+       default options: a loose tol could itself find a contact 1e-8 of the sizes away */
+    if (hypot(m2.x - q2->x, m2.y - q2->y) < gap && egg_penetration_query(s1, q1, s2, &m2, NULL, &moved) == EGG_OK &&
+        moved.touching)
+        abort();
+}
+
 /* x folded into [lo, hi] (any double, NaN and Inf included, lands somewhere). */
 static double fold(double x, double lo, double hi) {
     double u;
@@ -154,29 +169,27 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                     abort(); /* the depth level is the penetration query, bit for bit */
             }
         }
-        {   /* the gaps' call: the batch's answer, and a gap that holds */
-            egg_contact gc[2];
-            int gw[2], gn = -1;
-            double gap = -1.0;
-            const int gst = egg_batch_contacts_gaps(2, shapes, 2, shape_of, poses, pairs, 1, level, o, 1, gw, gc, 2,
-                                                    &gn, NULL, &gap);
-            if (gst != bst || (bst != EGG_EINVAL && (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0))))
-                abort(); /* the batch's contacts, to the bit */
-            if (gst != EGG_EINVAL && (!(gap >= 0.0) || !isfinite(gap) || (gn == 1 && gap != 0.0))) abort();
-            if (gst != EGG_EINVAL && dst == EGG_OK && gap > 1e-6 * (s1.rbound + s2.rbound)) {
-                /* egg 2 moved straight at egg 1 by most of its gap: still apart */
-                const double dx = q1.x - q2.x, dy = q1.y - q2.y, d = hypot(dx, dy);
-                egg_pose m2 = q2;
-                egg_contact moved;
-                if (d > 0.0 && isfinite(d)) {
-                    m2.x += 0.99 * gap * dx / d;
-                    m2.y += 0.99 * gap * dy / d;
-                    /* the move as made (far from the origin its rounding can make it the whole gap or more);
-                       the default options: a loose tol could itself find a contact 1e-8 of the sizes away */
-                    if (hypot(m2.x - q2.x, m2.y - q2.y) < gap &&
-                        egg_penetration_query(&s1, &q1, &s2, &m2, NULL, &moved) == EGG_OK && moved.touching)
-                        abort();
-                }
+        {   /* the gaps' call, and the hinted one with hints of any value (the wall's numbers, as
+               they are or as directions) and then with those it wrote: the batch's answer, and
+               a gap that holds */
+            double hints[EGG_HINT_DOUBLES];
+            int h;
+            for (h = 0; h < EGG_HINT_DOUBLES; ++h)
+                hints[h] = !(in.flags & 32) ? in.wall[h % 4] : h % 2 ? sin(in.wall[h / 2]) : cos(in.wall[h / 2]);
+            for (h = 0; h < 3; ++h) {
+                egg_contact gc[2];
+                int gw[2], gn = -1;
+                double gap = -1.0;
+                const int gst = h == 0 ? egg_batch_contacts_gaps(2, shapes, 2, shape_of, poses, pairs, 1, level, o, 1,
+                                                                 gw, gc, 2, &gn, NULL, &gap)
+                                       : egg_batch_contacts_hinted(2, shapes, 2, shape_of, poses, pairs, 1, level, o,
+                                                                   1, gw, gc, 2, &gn, NULL, &gap, hints);
+                if (gst != bst ||
+                    (bst != EGG_EINVAL && (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0))))
+                    abort(); /* the batch's contacts, to the bit */
+                if (gst != EGG_EINVAL && (!(gap >= 0.0) || !isfinite(gap) || (gn == 1 && gap != 0.0))) abort();
+                if (gst != EGG_EINVAL && dst == EGG_OK && gap > 1e-6 * (s1.rbound + s2.rbound))
+                    check_gap(&s1, &q1, &s2, &q2, gap);
             }
         }
     }

@@ -292,6 +292,7 @@ void PairEgg::contacts()
     if (fresh) {
         path_.assign(nall, 0.0);
         expiry_.assign(entries, 0.0);
+        if (skip_apart_) hint_.assign(static_cast<size_t>(entries) * EGG_HINT_DOUBLES, 0.0);
         path_steps_ = 0;
     } else if (skip_apart_) {
         // poses_ still holds the last step's
@@ -339,13 +340,18 @@ void PairEgg::contacts()
         which_.resize(npairs);
         contacts_.resize(npairs);
         gaps_.resize(npairs);
+        hints_.resize(static_cast<size_t>(npairs) * EGG_HINT_DOUBLES);
     }
+    if (skip_apart_)
+        for (int k = 0; k < npairs; k++)
+            std::memcpy(&hints_[k * EGG_HINT_DOUBLES], &hint_[cand[k].e * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
     int count = 0;
     const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_DEPTH;
-    const int status = egg_batch_contacts_gaps(nall, shapes_.data(), static_cast<int>(shapes_.size()),
-                                               shape_of_.data(), poses_.data(), pairs_.data(), npairs, level,
-                                               &options_, 1, which_.data(), contacts_.data(), npairs, &count, nullptr,
-                                               skip_apart_ ? gaps_.data() : nullptr);
+    const int status = egg_batch_contacts_hinted(nall, shapes_.data(), static_cast<int>(shapes_.size()),
+                                                 shape_of_.data(), poses_.data(), pairs_.data(), npairs, level,
+                                                 &options_, 1, which_.data(), contacts_.data(), npairs, &count,
+                                                 nullptr, skip_apart_ ? gaps_.data() : nullptr,
+                                                 skip_apart_ ? hints_.data() : nullptr);
     if (status == EGG_EINVAL || status == EGG_ERANGE) {
         const std::string msg = std::string("pair_style egg: the contact query refused the step: ") +
                                 egg_strerror(status) + " (a position or angle not finite?)";
@@ -355,6 +361,7 @@ void PairEgg::contacts()
         for (int k = 0; k < npairs; k++) {
             const Entry &c = cand[k];
             expiry_[c.e] = gaps_[k] > 0.0 ? gaps_[k] + (path[c.i] + path[c.j]) : 0.0;
+            std::memcpy(&hint_[c.e * EGG_HINT_DOUBLES], &hints_[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
         }
     neighbours_ = entries;
     skipped_ = entries - npairs;

@@ -174,10 +174,10 @@ int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shap
     return egg::broad_phase(sc, margin, pairs, capacity, count);
 }
 
-int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
-                            const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
-                            int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats,
-                            double *gaps) {
+int egg_batch_contacts_hinted(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
+                              const egg_pose *poses, const egg_pair *pairs, int npairs, int level,
+                              const egg_options *opt, int threads, int *which, egg_contact *contacts, int capacity,
+                              int *count, egg_batch_stats *stats, double *gaps, double *hints) {
     if (count) *count = 0;
     if (stats) *stats = egg_batch_stats{};
     egg::Scene sc;
@@ -194,18 +194,26 @@ int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const i
                     (static_cast<unsigned>(p.j) >= static_cast<unsigned>(n)) | (p.i == p.j);
     }
     if (bad_pair) return EGG_EINVAL;
-    const egg::BatchOut out{which, contacts, capacity, count, stats, gaps};
+    const egg::BatchOut out{which, contacts, capacity, count, stats, gaps, hints};
     const egg::Level lv = level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching
                         : level == EGG_LEVEL_DEPTH  ? egg::Level::kDepth
                                                     : egg::Level::kContact;
     return egg::batch_contacts(sc, pairs, npairs, set, lv, threads, out);
 }
 
+int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
+                            const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
+                            int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats,
+                            double *gaps) {
+    return egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which,
+                                     contacts, capacity, count, stats, gaps, nullptr);
+}
+
 int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
                        const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
                        int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats) {
-    return egg_batch_contacts_gaps(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which,
-                                   contacts, capacity, count, stats, nullptr);
+    return egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which,
+                                     contacts, capacity, count, stats, nullptr, nullptr);
 }
 
 const char *egg_strerror(int status) {

@@ -93,9 +93,11 @@ inline void fill_lane(LaneSearch &L, int l, const egg_shape &A, const egg_shape 
 
 // The contact of pairs[k], slot k - begin of the chunk.
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                                Level level, bool gaps, Chunk &ch) {
+                                Level level, bool gaps, double *hints, Chunk &ch) {
+    if (hints && (level != Level::kDepth || set.solver != EGG_SOLVER_NEWTON))  // (not used: none after the call)
+        for (int k = begin * EGG_HINT_DOUBLES; k < end * EGG_HINT_DOUBLES; ++k) hints[k] = 0.0;
     if (level == Level::kDepth)
-        return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr);
+        return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr, hints);
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
         ch.out[slot] = egg_contact{};
@@ -192,7 +194,7 @@ int batch_contacts(const Scene &sc, const egg_pair *pairs, int npairs, const Set
     for (int c = 0; c < nchunks; ++c) {
         Chunk ch;
         const int begin = c * kChunk, end = npairs - begin < kChunk ? npairs : begin + kChunk;
-        solve_chunk(sc, pairs, begin, end, set, level, out.gaps != nullptr, ch);
+        solve_chunk(sc, pairs, begin, end, set, level, out.gaps || out.hints, out.hints, ch);
 #ifdef _OPENMP
 #pragma omp ordered
 #endif

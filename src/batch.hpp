@@ -26,6 +26,8 @@ struct BatchOut {
     int *count;
     egg_batch_stats *stats;  // or NULL
     double *gaps;            // per candidate pair (egg_batch_contacts_gaps), or NULL
+    double *hints;           // EGG_HINT_DOUBLES per candidate pair, read and written
+                             // (egg_batch_contacts_hinted; needs gaps), or NULL
 };
 
 int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,
@@ -34,8 +36,9 @@ int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const 
 // EGG_LEVEL_DEPTH for pairs [begin, end): out[k - begin] and rejected[k -
 // begin] as penetration_query gives them, to the bit; phase 0 in lock-step
 // (penetration.cpp).  gap[k - begin] (gap may be NULL): the pair's proved
-// gap, 0 where none (proved_gap, query.hpp).
+// gap, 0 where none (proved_gap, query.hpp).  hints (NULL, or with gap):
+// pair k's at hints + EGG_HINT_DOUBLES k, tried first, then rewritten.
 void penetration_chunk(const Scene &scene, const egg_pair *pairs, int begin, int end, const Settings &set,
-                       egg_contact *out, bool *rejected, double *gap);
+                       egg_contact *out, bool *rejected, double *gap, double *hints);
 
 }  // namespace egg

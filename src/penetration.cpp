@@ -140,52 +140,89 @@ inline NearMiss<T> near_miss(T G1, T M1, T G2, T M2, T rho1, T rho2) {
 // answer counts only where it is proved (a separating direction, or a
 // minimum below the curvature floors' sum: the only valley there); from
 // the line of centres of two elongated eggs crossing, s'' < 0 at the start.
+// joint_mtd's model at (n, t1, t2), all in egg 2's frame: the points, the
+// depth s = n.(P1 - P2) and its derivatives' parts (G along n, H the second
+// derivative's, M across it), and the step to its stationary point.
+struct JointPoint {
+    double G1, H1, M1, G2, H2, M2;
+    double P1x, P1y, P2x, P2y, depth, G3;
+};
+inline JointPoint joint_point(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns,
+                              double c1, double sn1, double c2, double sn2) {
+    const CurvePoint p = curve_point(s1, c1, sn1), q = curve_point(s2, c2, sn2);
+    const double ux = T.r00 * nc + T.r10 * ns, uy = T.r01 * nc + T.r11 * ns;    // n in egg 1's frame
+    const double vx = -uy, vy = ux;  // n' in egg 1's frame (T turns by a rotation: the same bits)
+    JointPoint j;
+    j.G1 = p.dx * ux + p.dy * uy;
+    j.H1 = p.ddx * ux + p.ddy * uy;
+    j.M1 = p.dx * vx + p.dy * vy;
+    j.G2 = q.dx * nc + q.dy * ns;
+    j.H2 = q.ddx * nc + q.ddy * ns;
+    j.M2 = q.dy * nc - q.dx * ns;
+    T.apply(p.x, p.y, &j.P1x, &j.P1y);
+    j.P2x = q.x;
+    j.P2y = q.y;
+    const double Dx = j.P1x - q.x, Dy = j.P1y - q.y;
+    j.depth = nc * Dx + ns * Dy;
+    j.G3 = nc * Dy - ns * Dx;
+    return j;
+}
+
+// Apart, proved at j: a point whose normal makes an angle theta with n lies
+// below its support by at most rho (1 - cos theta) <= rho sin^2 theta (an
+// egg lies inside the disc of its curvature ceiling tangent at any of its
+// points), so s(n) is below 0 too (a near miss needs no convergence).
+// (|p'|^2 = G1^2 + M1^2; M1 > 0, M2 < 0: the points face the direction,
+// cos theta > 0.)  The true s lies between j.depth and 0.
+inline bool proves_apart(const JointPoint &j, const egg_shape &s1, const egg_shape &s2, NearMiss<double> *b) {
+    if (!(j.depth < 0.0 && j.M1 > 0.0 && j.M2 < 0.0)) return false;
+    *b = near_miss(j.G1, j.M1, j.G2, j.M2, curvature_radius_ceiling(s1), curvature_radius_ceiling(s2));
+    return b->slack < -j.depth * b->room;
+}
+
+// The step from j, shortened to the trust region; false where the model
+// fails (not at the supports' maxima, s'' <= 0 without downhill, too long).
+struct JointStep {
+    double dphi, dt1, dt2;
+    bool newton, shortened;
+};
+inline bool joint_step(const JointPoint &j, bool downhill, JointStep *st) {
+    // n' . P1'(t1) = n'_1 . p'(t1), the same in egg 1's frame; n' . P2'(t2) = M2
+    const double B1 = j.M1, B2 = -j.M2;
+    if (!(j.H1 < 0.0) || !(j.H2 > 0.0)) return false;  // not at the supports' maxima
+    const double S2 = -j.depth - B1 * j.M1 / j.H1 - B2 * j.M2 / j.H2;
+    st->newton = S2 > 0.0;
+    if (!st->newton && !downhill) return false;
+    const double descent = -j.G3 + B1 * j.G1 / j.H1 + B2 * j.G2 / j.H2;  // -ds/dphi, the supports kept
+    st->dphi = st->newton ? descent / S2 : std::copysign(0.2, descent);
+    st->dt1 = (-j.G1 - j.M1 * st->dphi) / j.H1;
+    st->dt2 = (-j.G2 - j.M2 * st->dphi) / j.H2;
+    // a long step is shortened, all three alike (a trust region)
+    const double longest = max2(std::fabs(st->dphi) / 0.2, max2(std::fabs(st->dt1), std::fabs(st->dt2)) / 0.4);
+    if (!(longest < 1e3)) return false;
+    st->shortened = longest > 1.0;
+    if (st->shortened) {
+        st->dphi /= longest;
+        st->dt1 /= longest;
+        st->dt2 /= longest;
+    }
+    return true;
+}
+
 bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
                double sn1, double c2, double sn2, const Settings &set, bool downhill, MtdResult *out) {
     const int iterations = set.max_iter < 30 ? set.max_iter : 30;
     double last_step = 0.0;  // the last step, when not shortened
     for (int it = 0; it < iterations; ++it) {
-        const CurvePoint p = curve_point(s1, c1, sn1), q = curve_point(s2, c2, sn2);
-        const double ux = T.r00 * nc + T.r10 * ns, uy = T.r01 * nc + T.r11 * ns;    // n in egg 1's frame
-        const double vx = -uy, vy = ux;  // n' in egg 1's frame (T turns by a rotation: the same bits)
-        const double G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
-        const double G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
-        double P1x, P1y;
-        T.apply(p.x, p.y, &P1x, &P1y);
-        const double Dx = P1x - q.x, Dy = P1y - q.y;
-        const double depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
-        // Apart, proved on the way: a point whose normal makes an angle theta
-        // with n lies below its support by at most rho (1 - cos theta) <= rho
-        // sin^2 theta (an egg lies inside the disc of its curvature ceiling
-        // tangent at any of its points), so s(n) is below 0 too (a near miss
-        // needs no convergence).  (|p'|^2 = G1^2 + M1^2; M1 > 0, M2 < 0: the
-        // points face the direction, cos theta > 0.)  The depth reported is
-        // this point's s; the true one lies between it and 0.
-        if (depth < 0.0 && M1 > 0.0 && M2 < 0.0) {
-            const NearMiss<double> b =
-                near_miss(G1, M1, G2, M2, curvature_radius_ceiling(s1), curvature_radius_ceiling(s2));
-            if (b.slack < -depth * b.room) {
-                *out = MtdResult{nc, ns, depth, P1x, P1y, q.x, q.y, out->evaluations + 2, true};
-                return true;
-            }
+        const JointPoint j = joint_point(s1, s2, T, nc, ns, c1, sn1, c2, sn2);
+        NearMiss<double> b;
+        if (proves_apart(j, s1, s2, &b)) {
+            *out = MtdResult{nc, ns, j.depth, j.P1x, j.P1y, j.P2x, j.P2y, out->evaluations + 2, true};
+            return true;
         }
-        // n' . P1'(t1) = n'_1 . p'(t1), the same in egg 1's frame; n' . P2'(t2) = M2
-        const double B1 = M1, B2 = -M2;
-        if (!(H1 < 0.0) || !(H2 > 0.0)) return false;  // not at the supports' maxima
-        const double S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
-        const bool newton = S2 > 0.0;
-        if (!newton && !downhill) return false;
-        const double descent = -G3 + B1 * G1 / H1 + B2 * G2 / H2;  // -ds/dphi, the supports kept
-        double dphi = newton ? descent / S2 : std::copysign(0.2, descent);
-        double dt1 = (-G1 - M1 * dphi) / H1, dt2 = (-G2 - M2 * dphi) / H2;
-        // a long step is shortened, all three alike (a trust region)
-        const double longest = max2(std::fabs(dphi) / 0.2, max2(std::fabs(dt1), std::fabs(dt2)) / 0.4);
-        if (!(longest < 1e3)) return false;
-        if (longest > 1.0) {
-            dphi /= longest;
-            dt1 /= longest;
-            dt2 /= longest;
-        }
+        JointStep st;
+        if (!joint_step(j, downhill, &st)) return false;
+        const double dphi = st.dphi, dt1 = st.dt1, dt2 = st.dt2;
         rotate(&nc, &ns, dphi);
         rotate(&c1, &sn1, dt1);
         rotate(&c2, &sn2, dt2);
@@ -208,7 +245,7 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
             out->converged = true;
             return true;
         }
-        last_step = newton && longest <= 1.0 ? step : 0.0;
+        last_step = st.newton && !st.shortened ? step : 0.0;
     }
     return false;
 }
@@ -810,10 +847,21 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
 
 // The depth query, cloned as the pair query is (query.hpp), and internal
 // for the same reason: the clones' dispatcher stays out of the symbols.
-// The gap that the direction n (egg 2's frame, from egg 1 towards egg 2) of
-// a search's answer proves (docs/definitions.md, "Gaps"): the near-miss bound
-// at the two eggs' support points along it, made afresh (the answer keeps
-// no tangents); 0 where n does not separate them.
+// The gap that the direction n (egg 2's frame, from egg 1 towards egg 2)
+// proves at egg 1's boundary point (c1, sn1) and egg 2's (c2, sn2), its
+// local (cos t, sin t): the near-miss bound, which holds at any two points
+// facing along n (docs/definitions.md, "Gaps"); 0 where they do not face
+// along it or it does not separate them.
+double facing_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
+                  double sn1, double c2, double sn2) {
+    const JointPoint j = joint_point(s1, s2, T, nc, ns, c1, sn1, c2, sn2);
+    NearMiss<double> b;
+    return proves_apart(j, s1, s2, &b) ? proved_gap(-j.depth - b.slack / b.room, s1, s2) : 0.0;
+}
+
+// The gap that the direction n of a search's answer proves: the bound at
+// the two eggs' support points along it, made afresh (the answer keeps no
+// tangents).
 double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns,
                      const Settings &set) {
     const double ux = T.r00 * nc + T.r10 * ns, uy = T.r01 * nc + T.r11 * ns;  // n in egg 1's frame
@@ -822,15 +870,47 @@ double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, d
     unit(-s2.a * nc, -s2.b * ns, &c2, &sn2);
     const Support w1 = support_of(s1, ux, uy, c1, sn1, set.tol, set.max_iter);
     const Support w2 = support_of(s2, -nc, -ns, c2, sn2, set.tol, set.max_iter);
-    const CurvePoint p = curve_point(s1, w1.c, w1.s), q = curve_point(s2, w2.c, w2.s);
-    const double G1 = p.dx * ux + p.dy * uy, M1 = p.dx * -uy + p.dy * ux;
-    const double G2 = q.dx * nc + q.dy * ns, M2 = q.dy * nc - q.dx * ns;
-    double P1x, P1y;
-    T.apply(p.x, p.y, &P1x, &P1y);
-    const double depth = nc * (P1x - q.x) + ns * (P1y - q.y);
-    if (!(depth < 0.0 && M1 > 0.0 && M2 < 0.0)) return 0.0;
-    const NearMiss<double> b = near_miss(G1, M1, G2, M2, curvature_radius_ceiling(s1), curvature_radius_ceiling(s2));
-    return proved_gap(-depth - b.slack / b.room, s1, s2);
+    return facing_gap(s1, s2, T, nc, ns, w1.c, w1.s, w2.c, w2.s);
+}
+
+// A hint's (x, y) made unit, false unless it is nearly so already (a hint
+// is a caller's guess: whatever it holds, only boundary points and a unit
+// direction enter the bound).
+inline bool hint_unit(const double *h, double *x, double *y) {
+    const double r2 = h[0] * h[0] + h[1] * h[1];
+    if (!(r2 > 0.25 && r2 < 4.0)) return false;
+    const double r = 1.0 / std::sqrt(r2);
+    *x = h[0] * r;
+    *y = h[1] * r;
+    return true;
+}
+
+// The gap a pair's hint proves now (egg_batch_contacts_hinted), 0 if none:
+// the bound at its points along its direction, in today's poses.  A gap
+// below kHintFloor of the smaller b does not count: there the pair is left
+// to its search, so that a hint can never answer where the search's own
+// verdict could differ from it.  A hint that proves a gap moves on by a
+// step of joint_mtd's (downhill, as phase 0), so that from call to call it
+// follows the pair's separating direction (the next call proves it anew).
+constexpr double kHintFloor = 1e-9;
+double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, double *h) {
+    double nx, ny, c1, sn1, c2, sn2;
+    if (!hint_unit(h, &nx, &ny) || !hint_unit(h + 2, &c1, &sn1) || !hint_unit(h + 4, &c2, &sn2)) return 0.0;
+    double nc = f.c2 * nx + f.sn2 * ny, ns = f.c2 * ny - f.sn2 * nx;  // (egg 2's frame)
+    const JointPoint j = joint_point(s1, s2, f.T12, nc, ns, c1, sn1, c2, sn2);
+    NearMiss<double> b;
+    if (!proves_apart(j, s1, s2, &b)) return 0.0;
+    const double g = proved_gap(-j.depth - b.slack / b.room, s1, s2);
+    if (!(g >= kHintFloor * min2(s1.b, s2.b))) return 0.0;
+    JointStep st;
+    if (joint_step(j, true, &st)) {
+        rotate(&nc, &ns, st.dphi);
+        rotate(&c1, &sn1, st.dt1);
+        rotate(&c2, &sn2, st.dt2);
+        const double hint[EGG_HINT_DOUBLES] = {f.c2 * nc - f.sn2 * ns, f.sn2 * nc + f.c2 * ns, c1, sn1, c2, sn2};
+        for (int m = 0; m < EGG_HINT_DOUBLES; ++m) h[m] = hint[m];
+    }
+    return g;
 }
 
 EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
@@ -1071,7 +1151,7 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
 // is written (a separate instance: the plain batch's code stays as it was).
 template <bool kGaps>
 EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                      egg_contact *out, bool *rejected, double *gap) {
+                      egg_contact *out, bool *rejected, double *gap, double *hints) {
     if constexpr (kGaps)
         for (int k = begin; k < end; ++k) gap[k - begin] = 0.0;
     auto one_at_a_time = [&](int k) {
@@ -1107,6 +1187,17 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
                 if constexpr (kGaps) {
                     const double room = DepthLanes::at(L.room, l);
                     if (room > 0.0) gap[which[l] - begin] = proved_gap(-depth - DepthLanes::at(L.slack, l) / room, s1, s2);
+                    if (hints && gap[which[l] - begin] > 0.0) {
+                        // the lane's last direction (world) and points: the next call's guess
+                        double *const h = hints + EGG_HINT_DOUBLES * which[l];
+                        const double nc = DepthLanes::at(L.nc, l), ns = DepthLanes::at(L.ns, l);
+                        h[0] = frames[l].c2 * nc - frames[l].sn2 * ns;
+                        h[1] = frames[l].sn2 * nc + frames[l].c2 * ns;
+                        h[2] = DepthLanes::at(L.c1, l);
+                        h[3] = DepthLanes::at(L.sn1, l);
+                        h[4] = DepthLanes::at(L.c2, l);
+                        h[5] = DepthLanes::at(L.sn2, l);
+                    }
                 }
                 continue;
             }
@@ -1126,6 +1217,18 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         rejected[k - begin] = apart;
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
+        if constexpr (kGaps) {
+            // a hint that proves the pair apart settles it; any other is spent
+            if (hints) {
+                double *const h = hints + EGG_HINT_DOUBLES * k;
+                const double g = apart ? 0.0 : hint_gap(s1, s2, f, h);
+                if (g > 0.0) {
+                    gap[k - begin] = g;
+                    continue;
+                }
+                for (int m = 0; m < EGG_HINT_DOUBLES; ++m) h[m] = 0.0;
+            }
+        }
         if (apart) {
             if constexpr (kGaps) gap[k - begin] = circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]);
             continue;
@@ -1146,18 +1249,18 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
 
 EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                                egg_contact *out, bool *rejected) {
-    chunk<false>(sc, pairs, begin, end, set, out, rejected, nullptr);
+    chunk<false>(sc, pairs, begin, end, set, out, rejected, nullptr, nullptr);
 }
 EGG_HOT_CLONES void chunk_gaps_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                                    egg_contact *out, bool *rejected, double *gap) {
-    chunk<true>(sc, pairs, begin, end, set, out, rejected, gap);
+                                    egg_contact *out, bool *rejected, double *gap, double *hints) {
+    chunk<true>(sc, pairs, begin, end, set, out, rejected, gap, hints);
 }
 
 }  // namespace
 
 void penetration_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                       egg_contact *out, bool *rejected, double *gap) {
-    if (gap) chunk_gaps_impl(sc, pairs, begin, end, set, out, rejected, gap);
+                       egg_contact *out, bool *rejected, double *gap, double *hints) {
+    if (gap) chunk_gaps_impl(sc, pairs, begin, end, set, out, rejected, gap, hints);
     else chunk_impl(sc, pairs, begin, end, set, out, rejected);
 }
 

@@ -254,9 +254,12 @@ static double largest_turn(const double *v, int n) {
    (minus ref_mtd's least s(n), the long-double reference, slow); and the
    pair still apart (egg_penetration_query) after moves that use 99% of the
    gap's allowance the worst way: egg j straight towards egg i, both turned.
-   *share: the part of the apart pairs with a gap. */
-static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
-                       double *share) {
+   *share: the part of the apart pairs with a gap.  hints (or NULL): the
+   call is egg_batch_contacts_hinted's with them, which gives the same but
+   stats.iterations, at most egg_batch_contacts' (*spent: the ratio of the
+   apart pairs' parts). */
+static void check_gaps_hinted(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
+                              double *hints, double *share, double *spent) {
     const size_t m = (size_t)(np > 0 ? np : 1);
     egg_contact *c0 = (egg_contact *)malloc(m * sizeof(egg_contact)), *c1 = (egg_contact *)malloc(m * sizeof(egg_contact));
     int *w0 = (int *)malloc(m * sizeof(int)), *w1 = (int *)malloc(m * sizeof(int));
@@ -269,12 +272,27 @@ static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int 
     assert_int_equal(egg_batch_contacts(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np, level,
                                         opt, 1, w0, c0, np, &n0, &st0),
                      EGG_OK);
-    assert_int_equal(egg_batch_contacts_gaps(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
-                                             level, opt, 2, w1, c1, np, &n1, &st1, gaps),
-                     EGG_OK);
+    if (hints)
+        assert_int_equal(egg_batch_contacts_hinted(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
+                                                   level, opt, 2, w1, c1, np, &n1, &st1, gaps, hints),
+                         EGG_OK);
+    else
+        assert_int_equal(egg_batch_contacts_gaps(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
+                                                 level, opt, 2, w1, c1, np, &n1, &st1, gaps),
+                         EGG_OK);
     assert_int_equal(n0, n1);
     assert_memory_equal(c0, c1, (size_t)n0 * sizeof(egg_contact));
     assert_memory_equal(w0, w1, (size_t)n0 * sizeof(int));
+    {   /* the apart pairs' iterations (the touching ones' are the same) */
+        double touching_iterations = 0.0;
+        for (k = 0; k < n0; ++k) touching_iterations += c0[k].iterations;
+        *spent = st0.iterations > touching_iterations
+                     ? (st1.iterations - touching_iterations) / (st0.iterations - touching_iterations) : 1.0;
+    }
+    if (hints) {
+        assert_true(st1.iterations <= st0.iterations);
+        st1.iterations = st0.iterations;
+    }
     assert_memory_equal(&st0, &st1, sizeof st0);
     for (k = 0; k < n1; ++k) touching[w1[k]] = 1;
     for (k = 0; k < np; ++k) {
@@ -324,6 +342,12 @@ static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int 
     free(v2);
 }
 
+static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
+                       double *share) {
+    double spent = 0.0;
+    check_gaps_hinted(sc, pairs, np, level, opt, NULL, share, &spent);
+}
+
 /* Gaps on a Verlet list (pairs beyond the bounding circles too) of a gas
    and of a crowded scene, circles and ellipses among the eggs, at each
    level: at the depth, nearly every apart pair gets one (the axes', the
@@ -363,6 +387,64 @@ static void test_batch_gaps(void **state) {
         free(p);
         scene_free(&sc);
     }
+}
+
+/* egg_batch_contacts_hinted over a gas moving for some steps, each call
+   with the hints the last one wrote: egg_batch_contacts' contacts to the
+   bit, gaps that hold (check_gaps), and fewer iterations.  Then hints of
+   any value, the last ones turned and stretched (lengths 0.6 to 1.6: many
+   still prove a gap, which must hold) and garbage (NaN, Inf, huge, tiny), give the same; the GP
+   levels and the GSL solver write every hint zero. */
+static void test_batch_hints(void **state) {
+    test_scene sc;
+    test_rng r = {4242};
+    int need = 0, np = 0, step, k, l;
+    egg_pair *p;
+    double *hints, share = 0.0, spent = 1.0;
+    egg_options gsl = options_with(EGG_SOLVER_GSL);
+    (void)state;
+    assert_true(scene_make(&sc, 300, 8, 610, 0.97, 3.5, 0.75, 0.0));
+    egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.2, NULL, 0, &need);
+    p = (egg_pair *)malloc((size_t)need * sizeof(egg_pair));
+    hints = (double *)calloc((size_t)need * EGG_HINT_DOUBLES, sizeof(double));
+    assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.2, p, need, &np), EGG_OK);
+    for (step = 0; step < 6; ++step) {
+        check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
+        print_message("hints: step %d, %d pairs: %.3f of the apart ones have a gap, iterations %.3f of the cold "
+                      "call's (apart pairs)\n", step, np, share, spent);
+        assert_true(share > 0.95);
+        if (step > 0) assert_true(spent < 0.5);
+        for (k = 0; k < sc.n; ++k) { /* each egg moves by up to 2% of its rbound and turns by up to 0.02 */
+            const double reach = 0.02 * sc.shapes[sc.shape_of[k]].rbound;
+            sc.poses[k].x += rng_range(&r, -reach, reach);
+            sc.poses[k].y += rng_range(&r, -reach, reach);
+            sc.poses[k].theta += rng_range(&r, -0.02, 0.02);
+        }
+    }
+    for (k = 0; k < np; ++k)
+        for (l = 0; l < EGG_HINT_DOUBLES; l += 2) {
+            /* the last call's hints turned by up to 0.3 and stretched, or (none) anywhere */
+            double *h = &hints[EGG_HINT_DOUBLES * k + l];
+            const double t = h[0] == 0.0 && h[1] == 0.0 ? rng_range(&r, -3.2, 3.2) : atan2(h[1], h[0]) + rng_range(&r, -0.3, 0.3);
+            const double length = rng_range(&r, 0.6, 1.6);
+            h[0] = length * cos(t);
+            h[1] = length * sin(t);
+        }
+    check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
+    print_message("hints turned and stretched: %.3f of the apart ones have a gap, iterations %.3f\n", share, spent);
+    for (k = 0; k < np * EGG_HINT_DOUBLES; ++k) {
+        static const double odd[] = {0.0, 1e300, -1e-300, 0.9, 3.0};
+        hints[k] = k % 7 == 0 ? NAN : k % 11 == 0 ? INFINITY : odd[k % 5];
+    }
+    check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
+    check_gaps_hinted(&sc, p, np, EGG_LEVEL_CONTACT, NULL, hints, &share, &spent);
+    for (k = 0; k < np * EGG_HINT_DOUBLES; ++k) assert_true(hints[k] == 0.0);
+    hints[0] = 1.0;
+    check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, &gsl, hints, &share, &spent);
+    for (k = 0; k < np * EGG_HINT_DOUBLES; ++k) assert_true(hints[k] == 0.0);
+    free(hints);
+    free(p);
+    scene_free(&sc);
 }
 
 /* Other solvers and tolerances go through the batch too. */
@@ -569,6 +651,7 @@ int main(void) {
         cmocka_unit_test(test_batch_equals_pair_by_pair),
         cmocka_unit_test(test_batch_depth),
         cmocka_unit_test(test_batch_gaps),
+        cmocka_unit_test(test_batch_hints),
         cmocka_unit_test(test_batch_options),
         cmocka_unit_test(test_batch_threads),
         cmocka_unit_test(test_batch_buffer_too_small),

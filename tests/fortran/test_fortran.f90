@@ -86,7 +86,7 @@ contains
     type(egg_contact) :: contacts(8), one
     type(egg_batch_stats) :: stats
     type(egg_options) :: o
-    real(c_double) :: gaps(8)
+    real(c_double) :: gaps(8), hinted_gaps(8), hints(EGG_HINT_DOUBLES, 8)
     call check(egg_shape_init(shapes(1), 1d0, 0.6d0, 0.5d0) == EGG_OK, 'scene shape 1')
     call check(egg_shape_init(shapes(2), 0.8d0, 0.8d0, 0d0) == EGG_OK, 'scene shape 2')
     do k = 1, n
@@ -130,6 +130,17 @@ contains
     call check(st == EGG_ERANGE .and. i == k .and. all(gaps(which(1:k) + 1) == 0d0) .and. &
                all(gaps(1:count + 1) >= 0d0) .and. gaps(count + 1) > 0d0 .and. gaps(count + 1) < 3d0, &
                'batch gaps: 0 for the touching pairs, one for the far pair')
+    ! hinted: with no hints, the gaps of egg_batch_contacts_gaps; then with the hints it wrote
+    hints = 0d0
+    st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
+                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints)
+    call check(st == EGG_ERANGE .and. i == k .and. all(hinted_gaps(1:count + 1) == gaps(1:count + 1)), &
+               'batch hinted: no hints, the gaps of egg_batch_contacts_gaps')
+    st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
+                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints)
+    call check(st == EGG_ERANGE .and. i == k .and. all(hints(:, which(1:k) + 1) == 0d0) .and. &
+               hinted_gaps(count + 1) > 0d0 .and. hinted_gaps(count + 1) < 3d0, &
+               'batch hinted: hints written, none for the touching pairs')
     call egg_options_default(o)
     st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_TOUCHING, o, 2, &
                             contacts=contacts, capacity=1, count=i)
