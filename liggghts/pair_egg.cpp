@@ -292,7 +292,7 @@ void PairEgg::contacts()
     if (fresh) {
         path_.assign(nall, 0.0);
         expiry_.assign(entries, 0.0);
-        if (skip_apart_) hint_.assign(static_cast<size_t>(entries) * EGG_HINT_DOUBLES, 0.0);
+        if (skip_apart_) hint_.resize(static_cast<size_t>(entries) * EGG_HINT_DOUBLES);
         path_steps_ = 0;
     } else if (skip_apart_) {
         // poses_ still holds the last step's
@@ -342,9 +342,16 @@ void PairEgg::contacts()
         gaps_.resize(npairs);
         hints_.resize(static_cast<size_t>(npairs) * EGG_HINT_DOUBLES);
     }
+    // an entry's hint counts only while it has a gap (the library writes one
+    // only with a gap): the rest, most of a pack, are handed on as none
     if (skip_apart_)
-        for (int k = 0; k < npairs; k++)
-            std::memcpy(&hints_[k * EGG_HINT_DOUBLES], &hint_[cand[k].e * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
+        for (int k = 0; k < npairs; k++) {
+            double *const h = &hints_[k * EGG_HINT_DOUBLES];
+            if (expiry[cand[k].e] > 0.0)
+                std::memcpy(h, &hint_[cand[k].e * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
+            else
+                h[0] = h[1] = 0.0;  // (a zero direction: no hint)
+        }
     int count = 0;
     const int level = definition_ == ContactDefinition::GP ? EGG_LEVEL_CONTACT : EGG_LEVEL_DEPTH;
     const int status = egg_batch_contacts_hinted(nall, shapes_.data(), static_cast<int>(shapes_.size()),
@@ -361,7 +368,8 @@ void PairEgg::contacts()
         for (int k = 0; k < npairs; k++) {
             const Entry &c = cand[k];
             expiry_[c.e] = gaps_[k] > 0.0 ? gaps_[k] + (path[c.i] + path[c.j]) : 0.0;
-            std::memcpy(&hint_[c.e * EGG_HINT_DOUBLES], &hints_[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
+            if (gaps_[k] > 0.0)
+                std::memcpy(&hint_[c.e * EGG_HINT_DOUBLES], &hints_[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
         }
     neighbours_ = entries;
     skipped_ = entries - npairs;

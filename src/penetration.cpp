@@ -180,31 +180,28 @@ inline bool proves_apart(const JointPoint &j, const egg_shape &s1, const egg_sha
     return b->slack < -j.depth * b->room;
 }
 
-// The step from j, shortened to the trust region; false where the model
+// The step from j (dphi, dt1, dt2), shortened to the trust region (longest
+// above 1; newton: a Newton step, not downhill); false where the model
 // fails (not at the supports' maxima, s'' <= 0 without downhill, too long).
-struct JointStep {
-    double dphi, dt1, dt2;
-    bool newton, shortened;
-};
-inline bool joint_step(const JointPoint &j, bool downhill, JointStep *st) {
+inline bool joint_step(const JointPoint &j, bool downhill, double &dphi, double &dt1, double &dt2, bool &newton,
+                       double &longest) {
     // n' . P1'(t1) = n'_1 . p'(t1), the same in egg 1's frame; n' . P2'(t2) = M2
     const double B1 = j.M1, B2 = -j.M2;
     if (!(j.H1 < 0.0) || !(j.H2 > 0.0)) return false;  // not at the supports' maxima
     const double S2 = -j.depth - B1 * j.M1 / j.H1 - B2 * j.M2 / j.H2;
-    st->newton = S2 > 0.0;
-    if (!st->newton && !downhill) return false;
+    newton = S2 > 0.0;
+    if (!newton && !downhill) return false;
     const double descent = -j.G3 + B1 * j.G1 / j.H1 + B2 * j.G2 / j.H2;  // -ds/dphi, the supports kept
-    st->dphi = st->newton ? descent / S2 : std::copysign(0.2, descent);
-    st->dt1 = (-j.G1 - j.M1 * st->dphi) / j.H1;
-    st->dt2 = (-j.G2 - j.M2 * st->dphi) / j.H2;
+    dphi = newton ? descent / S2 : std::copysign(0.2, descent);
+    dt1 = (-j.G1 - j.M1 * dphi) / j.H1;
+    dt2 = (-j.G2 - j.M2 * dphi) / j.H2;
     // a long step is shortened, all three alike (a trust region)
-    const double longest = max2(std::fabs(st->dphi) / 0.2, max2(std::fabs(st->dt1), std::fabs(st->dt2)) / 0.4);
+    longest = max2(std::fabs(dphi) / 0.2, max2(std::fabs(dt1), std::fabs(dt2)) / 0.4);
     if (!(longest < 1e3)) return false;
-    st->shortened = longest > 1.0;
-    if (st->shortened) {
-        st->dphi /= longest;
-        st->dt1 /= longest;
-        st->dt2 /= longest;
+    if (longest > 1.0) {
+        dphi /= longest;
+        dt1 /= longest;
+        dt2 /= longest;
     }
     return true;
 }
@@ -220,9 +217,9 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
             *out = MtdResult{nc, ns, j.depth, j.P1x, j.P1y, j.P2x, j.P2y, out->evaluations + 2, true};
             return true;
         }
-        JointStep st;
-        if (!joint_step(j, downhill, &st)) return false;
-        const double dphi = st.dphi, dt1 = st.dt1, dt2 = st.dt2;
+        double dphi, dt1, dt2, longest;
+        bool newton;
+        if (!joint_step(j, downhill, dphi, dt1, dt2, newton, longest)) return false;
         rotate(&nc, &ns, dphi);
         rotate(&c1, &sn1, dt1);
         rotate(&c2, &sn2, dt2);
@@ -245,7 +242,7 @@ bool joint_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T, double 
             out->converged = true;
             return true;
         }
-        last_step = st.newton && !st.shortened ? step : 0.0;
+        last_step = newton && longest <= 1.0 ? step : 0.0;
     }
     return false;
 }
@@ -902,11 +899,12 @@ double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, do
     if (!proves_apart(j, s1, s2, &b)) return 0.0;
     const double g = proved_gap(-j.depth - b.slack / b.room, s1, s2);
     if (!(g >= kHintFloor * min2(s1.b, s2.b))) return 0.0;
-    JointStep st;
-    if (joint_step(j, true, &st)) {
-        rotate(&nc, &ns, st.dphi);
-        rotate(&c1, &sn1, st.dt1);
-        rotate(&c2, &sn2, st.dt2);
+    double dphi, dt1, dt2, longest;
+    bool newton;
+    if (joint_step(j, true, dphi, dt1, dt2, newton, longest)) {
+        rotate(&nc, &ns, dphi);
+        rotate(&c1, &sn1, dt1);
+        rotate(&c2, &sn2, dt2);
         const double hint[EGG_HINT_DOUBLES] = {f.c2 * nc - f.sn2 * ns, f.sn2 * nc + f.c2 * ns, c1, sn1, c2, sn2};
         for (int m = 0; m < EGG_HINT_DOUBLES; ++m) h[m] = hint[m];
     }
