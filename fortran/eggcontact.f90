@@ -426,7 +426,7 @@ contains
   end function egg_batch_contacts_gaps
 
   ! egg_batch_contacts_gaps, warm-started by hints(:, k), pair k's hint
-  ! (EGG_HINT_DOUBLES by npairs, all zero for none), read and rewritten
+  ! (EGG_HINT_DOUBLES by npairs, hints(1:2, k) zero for none), read and rewritten
   ! (README, "Skipping pairs that are still apart").
   function egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
                                      contacts, capacity, count, stats, gaps, hints)

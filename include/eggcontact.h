@@ -270,21 +270,22 @@ EGG_API int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes,
                                     egg_batch_stats *stats, double *gaps);
 
 /* egg_batch_contacts_gaps, warm-started: hints holds EGG_HINT_DOUBLES
-   doubles per candidate pair, that pair's state from an earlier call (all
-   zero for none: a new pair, a new list), read and then rewritten by the
-   call.  A hint is only a guess (a direction and a point of each egg that
-   separated the pair then); the call settles a pair apart by it only where
-   it proves, in today's poses, a gap of at least 1e-9 of the smaller b,
-   far above the search's error, so the contacts, which, count and status
-   are egg_batch_contacts' to the bit.  Only stats.iterations (a pair its
-   hint settles spends none) and the gaps (the hint's) differ.  For a DEM
-   code that keeps, per neighbour, its gap and its hint: a near miss whose
-   gap ran out costs one evaluation of the bound, not a search.  Used at
-   EGG_LEVEL_DEPTH with the Newton solver; otherwise every hint is written
-   zero.  gaps may be NULL; hints (npairs * EGG_HINT_DOUBLES) may be NULL,
-   which is egg_batch_contacts_gaps.  Written whenever the call returns
-   other than EGG_EINVAL; any values are safe (NaN, Inf, garbage: no
-   hint). */
+   doubles per candidate pair, that pair's state from an earlier call, read
+   and then rewritten by the call.  A hint whose first two doubles are zero
+   is none (a new pair, a new list); the call makes them zero where it
+   leaves none.  A hint is only a guess (a direction and a point of each
+   egg that separated the pair then); the call settles a pair apart by it
+   only where it proves, in today's poses, a gap of at least 1e-9 of the
+   smaller b, far above the search's error, so the contacts, which, count
+   and status are egg_batch_contacts' to the bit.  Only stats.iterations
+   (a pair its hint settles spends none) and the gaps (the hint's) differ.
+   For a DEM code that keeps, per neighbour, its gap and its hint: a near
+   miss whose gap ran out costs one evaluation of the bound, not a search.
+   Used at EGG_LEVEL_DEPTH with the Newton solver; otherwise every hint is
+   made none.  gaps may be NULL; hints (npairs * EGG_HINT_DOUBLES) may be
+   NULL, which is egg_batch_contacts_gaps.  Written whenever the call
+   returns other than EGG_EINVAL; any values are safe (NaN, Inf, garbage:
+   no hint). */
 #define EGG_HINT_DOUBLES 6
 EGG_API int egg_batch_contacts_hinted(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
                                       const egg_pose *poses, const egg_pair *pairs, int npairs,

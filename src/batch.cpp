@@ -95,7 +95,7 @@ inline void fill_lane(LaneSearch &L, int l, const egg_shape &A, const egg_shape 
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                                 Level level, bool gaps, double *hints, Chunk &ch) {
     if (hints && (level != Level::kDepth || set.solver != EGG_SOLVER_NEWTON))  // (not used: none after the call)
-        for (int k = begin * EGG_HINT_DOUBLES; k < end * EGG_HINT_DOUBLES; ++k) hints[k] = 0.0;
+        for (int k = begin; k < end; ++k) hints[EGG_HINT_DOUBLES * k] = hints[EGG_HINT_DOUBLES * k + 1] = 0.0;
     if (level == Level::kDepth)
         return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr, hints);
     auto one_at_a_time = [&](int slot) {

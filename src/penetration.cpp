@@ -1216,15 +1216,16 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         rejected[k - begin] = apart;
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
         if constexpr (kGaps) {
-            // a hint that proves the pair apart settles it; any other is spent
-            if (hints) {
-                double *const h = hints + EGG_HINT_DOUBLES * k;
+            // a hint that proves the pair apart settles it; any other is
+            // spent (its direction made zero: none)
+            double *const h = hints ? hints + EGG_HINT_DOUBLES * k : nullptr;
+            if (h && (h[0] != 0.0 || h[1] != 0.0)) {
                 const double g = apart ? 0.0 : hint_gap(s1, s2, f, h);
                 if (g > 0.0) {
                     gap[k - begin] = g;
                     continue;
                 }
-                for (int m = 0; m < EGG_HINT_DOUBLES; ++m) h[m] = 0.0;
+                h[0] = h[1] = 0.0;
             }
         }
         if (apart) {

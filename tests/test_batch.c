@@ -393,8 +393,9 @@ static void test_batch_gaps(void **state) {
    with the hints the last one wrote: egg_batch_contacts' contacts to the
    bit, gaps that hold (check_gaps), and fewer iterations.  Then hints of
    any value, the last ones turned and stretched (lengths 0.6 to 1.6: many
-   still prove a gap, which must hold) and garbage (NaN, Inf, huge, tiny), give the same; the GP
-   levels and the GSL solver write every hint zero. */
+   still prove a gap, which must hold) and garbage (NaN, Inf, huge, tiny),
+   give the same; the GP levels and the GSL solver make every hint none
+   (its direction zero). */
 static void test_batch_hints(void **state) {
     test_scene sc;
     test_rng r = {4242};
@@ -438,10 +439,10 @@ static void test_batch_hints(void **state) {
     }
     check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
     check_gaps_hinted(&sc, p, np, EGG_LEVEL_CONTACT, NULL, hints, &share, &spent);
-    for (k = 0; k < np * EGG_HINT_DOUBLES; ++k) assert_true(hints[k] == 0.0);
+    for (k = 0; k < np; ++k) assert_true(hints[EGG_HINT_DOUBLES * k] == 0.0 && hints[EGG_HINT_DOUBLES * k + 1] == 0.0);
     hints[0] = 1.0;
     check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, &gsl, hints, &share, &spent);
-    for (k = 0; k < np * EGG_HINT_DOUBLES; ++k) assert_true(hints[k] == 0.0);
+    for (k = 0; k < np; ++k) assert_true(hints[EGG_HINT_DOUBLES * k] == 0.0 && hints[EGG_HINT_DOUBLES * k + 1] == 0.0);
     free(hints);
     free(p);
     scene_free(&sc);

@@ -138,7 +138,7 @@ contains
                'batch hinted: no hints, the gaps of egg_batch_contacts_gaps')
     st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
                                    capacity=0, count=i, gaps=hinted_gaps, hints=hints)
-    call check(st == EGG_ERANGE .and. i == k .and. all(hints(:, which(1:k) + 1) == 0d0) .and. &
+    call check(st == EGG_ERANGE .and. i == k .and. all(hints(1:2, which(1:k) + 1) == 0d0) .and. &
                hinted_gaps(count + 1) > 0d0 .and. hinted_gaps(count + 1) < 3d0, &
                'batch hinted: hints written, none for the touching pairs')
     call egg_options_default(o)
