@@ -294,26 +294,29 @@ void PairEgg::contacts()
         expiry_.assign(entries, 0.0);
         if (skip_apart_) hint_.resize(static_cast<size_t>(entries) * EGG_HINT_DOUBLES);
         path_steps_ = 0;
-    } else if (skip_apart_) {
-        // poses_ still holds the last step's
-        double *const path = path_.data();
-        for (int i = 0; i < nall; i++) {
-            const double dx = x[i][0] - poses[i].x, dy = x[i][1] - poses[i].y;
-            path[i] += std::sqrt(dx * dx + dy * dy) + shapes_[shape_of_[i]].rbound * std::fabs(th[i] - poses[i].theta);
-        }
-        path_steps_++;
     }
+    // this step's poses, and each path's step since the last (poses_ still
+    // holds the last step's); x is LAMMPS' contiguous n x 3 block
+    const double *const xs = nall > 0 ? x[0] : nullptr;
+    const bool paths = !fresh && skip_apart_;
+    double *const path = path_.data();
+    int *const shape_of = shape_of_.data();
     for (int i = 0; i < nall; i++) {
-        poses[i].x = x[i][0];
-        poses[i].y = x[i][1];
-        poses[i].theta = th[i];
-        shape_of_[i] = type[i] - 1;
+        const double px = xs[3 * i], py = xs[3 * i + 1], t = th[i];
+        if (paths) {
+            const double dx = px - poses[i].x, dy = py - poses[i].y;
+            path[i] += std::sqrt(dx * dx + dy * dy) + shapes_[shape_of[i]].rbound * std::fabs(t - poses[i].theta);
+        }
+        poses[i].x = px;
+        poses[i].y = py;
+        poses[i].theta = t;
+        shape_of[i] = type[i] - 1;
     }
+    path_steps_ += paths;
     // the candidates, without a branch per entry: in a gas most entries are
     // left out, and which is unpredictable (gaps no: every expiry stays 0)
     if (static_cast<int>(entry_.size()) < entries) entry_.resize(entries);
     Entry *const cand = entry_.data();
-    const double *const path = path_.data();
     const double *const expiry = expiry_.data();
     int npairs = 0;
     for (int ii = 0, e = 0; ii < list->inum; ii++) {

@@ -8,6 +8,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 
 namespace {
 
@@ -58,23 +59,28 @@ bool read_pair(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, con
 }
 
 // A scene: shapes made by egg_shape_init, indices in range, finite poses.
+// 1 for an Inf or a NaN (its exponent bits all ones), else 0.
+inline unsigned not_finite(double v) {
+    return (egg::bits_of(v) & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL;
+}
+
 bool read_scene(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
                 egg::Scene *sc) {
     if (n < 0 || (n > 0 && (!shapes || nshapes < 1 || !shape_of || !poses))) return false;
     for (int k = 0; k < nshapes && n > 0; ++k)
         if (!egg::shape_valid(&shapes[k])) return false;
     // Without a branch per particle (every step of a DEM code reads them
-    // all): an index out of range sets a bit, and x - x is 0 exactly when x
-    // is finite (NaN for an Inf or a NaN), so the sum stays 0 only if all are
-    // (the library is built without -ffast-math, which would fold x - x to 0).
-    unsigned out_of_range = 0;
-    double probe = 0.0;
+    // all): an index out of range sets a bit, and so does a coordinate whose
+    // exponent bits are all ones (Inf or NaN; integer operations, which
+    // neither chain on an addition's latency nor depend on the compiler's
+    // floating-point options).
+    unsigned bad = 0;
     for (int i = 0; i < n; ++i) {
-        out_of_range |= static_cast<unsigned>(shape_of[i]) >= static_cast<unsigned>(nshapes);
         const egg_pose &q = poses[i];
-        probe += (q.x - q.x) + (q.y - q.y) + (q.theta - q.theta);
+        bad |= (static_cast<unsigned>(shape_of[i]) >= static_cast<unsigned>(nshapes)) | not_finite(q.x) |
+               not_finite(q.y) | not_finite(q.theta);
     }
-    if (out_of_range || probe != 0.0) return false;
+    if (bad) return false;
     *sc = egg::Scene{shapes, shape_of, poses, n};
     return true;
 }
