@@ -219,10 +219,10 @@ module eggcontact
     end function c_batch_contacts_gaps
 
     function c_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
-                                     contacts, capacity, count, stats, gaps, hints) &
+                                     contacts, capacity, count, stats, gaps, hints, warm) &
         bind(C, name="egg_batch_contacts_hinted")
       import :: egg_shape, egg_pose, egg_pair, c_ptr, c_int
-      integer(c_int), value :: n, nshapes, npairs, level, threads, capacity
+      integer(c_int), value :: n, nshapes, npairs, level, threads, capacity, warm
       type(egg_shape), intent(in) :: shapes(*)
       integer(c_int), intent(in) :: shape_of(*)
       type(egg_pose), intent(in) :: poses(*)
@@ -426,11 +426,11 @@ contains
   end function egg_batch_contacts_gaps
 
   ! egg_batch_contacts_gaps, warm-started by hints(:, k), pair k's hint
-  ! (EGG_HINT_DOUBLES by npairs, hints(1:2, k) zero for none), read and rewritten
-  ! (README, "Skipping pairs that are still apart").
+  ! (EGG_HINT_DOUBLES by npairs, hints(1:2, k) zero for none), read and rewritten;
+  ! warm 0 or 1 as in C (README, "Skipping pairs that are still apart").
   function egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which, &
-                                     contacts, capacity, count, stats, gaps, hints)
-    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity
+                                     contacts, capacity, count, stats, gaps, hints, warm)
+    integer(c_int), intent(in) :: n, nshapes, npairs, level, threads, capacity, warm
     type(egg_shape), intent(in) :: shapes(*)
     integer(c_int), intent(in) :: shape_of(*)
     type(egg_pose), intent(in) :: poses(*)
@@ -456,7 +456,7 @@ contains
     if (npairs > 0) ph = c_loc(hints(1, 1))
     egg_batch_contacts_hinted = c_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, &
                                                         options_pointer(opt), threads, pw, pc, capacity, count, ps, &
-                                                        pg, ph)
+                                                        pg, ph, warm)
   end function egg_batch_contacts_hinted
 
   ! A NUL-terminated static C string as a Fortran character value.

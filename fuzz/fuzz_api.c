@@ -183,7 +183,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 const int gst = h == 0 ? egg_batch_contacts_gaps(2, shapes, 2, shape_of, poses, pairs, 1, level, o, 1,
                                                                  gw, gc, 2, &gn, NULL, &gap)
                                        : egg_batch_contacts_hinted(2, shapes, 2, shape_of, poses, pairs, 1, level, o,
-                                                                   1, gw, gc, 2, &gn, NULL, &gap, hints);
+                                                                   1, gw, gc, 2, &gn, NULL, &gap, hints, 0);
                 if (gst != bst ||
                     (bst != EGG_EINVAL && (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0))))
                     abort(); /* the batch's contacts, to the bit */

@@ -274,24 +274,36 @@ EGG_API int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes,
    and then rewritten by the call.  A hint whose first two doubles are zero
    is none (a new pair, a new list); the call makes them zero where it
    leaves none.  A hint is only a guess (a direction and a point of each
-   egg that separated the pair then); the call settles a pair apart by it
-   only where it proves, in today's poses, a gap of at least 1e-9 of the
-   smaller b, far above the search's error, so the contacts, which, count
-   and status are egg_batch_contacts' to the bit.  Only stats.iterations
-   (a pair its hint settles spends none) and the gaps (the hint's) differ.
-   For a DEM code that keeps, per neighbour, its gap and its hint: a near
-   miss whose gap ran out costs one evaluation of the bound, not a search.
+   egg); the call settles a pair apart by it only where it proves, in
+   today's poses, a gap of at least 1e-9 of the smaller b, far above the
+   search's error.  For a DEM code that keeps, per neighbour, its gap and
+   its hint: a near miss whose gap ran out costs one evaluation of the
+   bound, not a search.
+   warm 0: a hint only ever settles a pair apart, and the pairs it does not
+   settle are searched as egg_batch_contacts searches them: the contacts,
+   which, count and status are egg_batch_contacts' to the bit, only
+   stats.iterations (a pair its hint settles spends none) and the gaps
+   differ.  A hint is written for a pair proved apart.
+   warm 1: also a touching pair's answer is written as its hint, and a pair
+   its hint does not settle starts its depth search there instead of at
+   the line of the centres.  The depth is the same global minimum (where
+   the first descent's answer counts, it is proved the only valley:
+   docs/definitions.md), found to the same tolerance, but not to the bit: a
+   touching pair's contact may differ from egg_batch_contacts' in its last
+   digits, and a pair touching by less than that may be found either way.
+   In a settled pack, whose contacts change little from step to step, this
+   is the cheaper search.
    Used at EGG_LEVEL_DEPTH with the Newton solver; otherwise every hint is
    made none.  gaps may be NULL; hints (npairs * EGG_HINT_DOUBLES) may be
-   NULL, which is egg_batch_contacts_gaps.  Written whenever the call
-   returns other than EGG_EINVAL; any values are safe (NaN, Inf, garbage:
-   no hint). */
+   NULL, which is egg_batch_contacts_gaps.  EGG_EINVAL for warm other than
+   0 or 1.  Written whenever the call returns other than EGG_EINVAL; any
+   values are safe (NaN, Inf, garbage: no hint). */
 #define EGG_HINT_DOUBLES 6
 EGG_API int egg_batch_contacts_hinted(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
                                       const egg_pose *poses, const egg_pair *pairs, int npairs,
                                       int level, const egg_options *opt, int threads,
                                       int *which, egg_contact *contacts, int capacity, int *count,
-                                      egg_batch_stats *stats, double *gaps, double *hints);
+                                      egg_batch_stats *stats, double *gaps, double *hints, int warm);
 
 /* Static text for a status code (never NULL). */
 EGG_API const char *egg_strerror(int status);

@@ -94,6 +94,7 @@ private:
     ContactDefinition definition_ = kDefaultContact;
     bool announced_ = false;  // the contact named in the log once
     bool skip_apart_ = true;  // gaps yes: neighbours proved still apart are left out
+    bool warm_ = true;        // warm yes (with gaps yes): each neighbour's depth search starts at its hint
     std::vector<bool> has_shape_;     // by type
     std::vector<egg_shape> shapes_;    // by type - 1
     std::vector<egg_metrics> metrics_;

@@ -80,7 +80,7 @@ void PairEgg::allocate()
 }
 
 // pair_style egg kn K kt K gamman G gammat G mu M [contact gp|depth]
-//            [tangential history|off] [tol T] [max_iter N] [gaps yes|no]
+//            [tangential history|off] [tol T] [max_iter N] [gaps yes|no] [warm yes|no]
 void PairEgg::settings(int narg, char **arg)
 {
     const char *style = "pair_style egg";
@@ -88,6 +88,7 @@ void PairEgg::settings(int narg, char **arg)
     definition_ = kDefaultContact;
     law_.tangential = true;
     skip_apart_ = true;
+    warm_ = true;
     egg_options_default(&options_);
     announced_ = false;
     bool have[5] = {false, false, false, false, false};
@@ -120,6 +121,10 @@ void PairEgg::settings(int narg, char **arg)
             if (std::strcmp(value, "yes") == 0) skip_apart_ = true;
             else if (std::strcmp(value, "no") == 0) skip_apart_ = false;
             else error->all(FLERR, "pair_style egg: gaps must be yes or no");
+        } else if (std::strcmp(key, "warm") == 0) {
+            if (std::strcmp(value, "yes") == 0) warm_ = true;
+            else if (std::strcmp(value, "no") == 0) warm_ = false;
+            else error->all(FLERR, "pair_style egg: warm must be yes or no");
         } else if (std::strcmp(key, "tol") == 0) {
             options_.tol = parse_number(error, std::string(style) + ": tol", value, NumberRange::kPositive);
         } else if (std::strcmp(key, "max_iter") == 0) {
@@ -292,7 +297,7 @@ void PairEgg::contacts()
     if (fresh) {
         path_.assign(nall, 0.0);
         expiry_.assign(entries, 0.0);
-        if (skip_apart_) hint_.resize(static_cast<size_t>(entries) * EGG_HINT_DOUBLES);
+        if (skip_apart_) hint_.assign(static_cast<size_t>(entries) * EGG_HINT_DOUBLES, 0.0);
         path_steps_ = 0;
     }
     // this step's poses, and each path's step since the last (poses_ still
@@ -345,12 +350,13 @@ void PairEgg::contacts()
         gaps_.resize(npairs);
         hints_.resize(static_cast<size_t>(npairs) * EGG_HINT_DOUBLES);
     }
-    // an entry's hint counts only while it has a gap (the library writes one
-    // only with a gap): the rest, most of a pack, are handed on as none
+    // without warm, an entry's hint counts only while it has a gap (the
+    // library writes one only with a gap): the rest, most of a pack, are
+    // handed on as none
     if (skip_apart_)
         for (int k = 0; k < npairs; k++) {
             double *const h = &hints_[k * EGG_HINT_DOUBLES];
-            if (expiry[cand[k].e] > 0.0)
+            if (warm_ || expiry[cand[k].e] > 0.0)
                 std::memcpy(h, &hint_[cand[k].e * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
             else
                 h[0] = h[1] = 0.0;  // (a zero direction: no hint)
@@ -361,7 +367,7 @@ void PairEgg::contacts()
                                                  shape_of_.data(), poses_.data(), pairs_.data(), npairs, level,
                                                  &options_, 1, which_.data(), contacts_.data(), npairs, &count,
                                                  nullptr, skip_apart_ ? gaps_.data() : nullptr,
-                                                 skip_apart_ ? hints_.data() : nullptr);
+                                                 skip_apart_ ? hints_.data() : nullptr, warm_ ? 1 : 0);
     if (status == EGG_EINVAL || status == EGG_ERANGE) {
         const std::string msg = std::string("pair_style egg: the contact query refused the step: ") +
                                 egg_strerror(status) + " (a position or angle not finite?)";
@@ -371,7 +377,7 @@ void PairEgg::contacts()
         for (int k = 0; k < npairs; k++) {
             const Entry &c = cand[k];
             expiry_[c.e] = gaps_[k] > 0.0 ? gaps_[k] + (path[c.i] + path[c.j]) : 0.0;
-            if (gaps_[k] > 0.0)
+            if (warm_ || gaps_[k] > 0.0)
                 std::memcpy(&hint_[c.e * EGG_HINT_DOUBLES], &hints_[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
         }
     neighbours_ = entries;

@@ -183,13 +183,13 @@ int egg_broad_phase(int n, const egg_shape *shapes, int nshapes, const int *shap
 int egg_batch_contacts_hinted(int n, const egg_shape *shapes, int nshapes, const int *shape_of,
                               const egg_pose *poses, const egg_pair *pairs, int npairs, int level,
                               const egg_options *opt, int threads, int *which, egg_contact *contacts, int capacity,
-                              int *count, egg_batch_stats *stats, double *gaps, double *hints) {
+                              int *count, egg_batch_stats *stats, double *gaps, double *hints, int warm) {
     if (count) *count = 0;
     if (stats) *stats = egg_batch_stats{};
     egg::Scene sc;
     egg::Settings set;
     if (!count || capacity < 0 || npairs < 0 || (npairs > 0 && !pairs) || threads < 0 ||
-        (level != EGG_LEVEL_TOUCHING && level != EGG_LEVEL_CONTACT && level != EGG_LEVEL_DEPTH) ||
+        (level != EGG_LEVEL_TOUCHING && level != EGG_LEVEL_CONTACT && level != EGG_LEVEL_DEPTH) || (warm != 0 && warm != 1) ||
         !read_options(opt, &set) ||
         !read_scene(n, shapes, nshapes, shape_of, poses, &sc))
         return EGG_EINVAL;
@@ -200,7 +200,7 @@ int egg_batch_contacts_hinted(int n, const egg_shape *shapes, int nshapes, const
                     (static_cast<unsigned>(p.j) >= static_cast<unsigned>(n)) | (p.i == p.j);
     }
     if (bad_pair) return EGG_EINVAL;
-    const egg::BatchOut out{which, contacts, capacity, count, stats, gaps, hints};
+    const egg::BatchOut out{which, contacts, capacity, count, stats, gaps, hints, warm == 1};
     const egg::Level lv = level == EGG_LEVEL_TOUCHING ? egg::Level::kTouching
                         : level == EGG_LEVEL_DEPTH  ? egg::Level::kDepth
                                                     : egg::Level::kContact;
@@ -212,14 +212,14 @@ int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes, const i
                             int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats,
                             double *gaps) {
     return egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which,
-                                     contacts, capacity, count, stats, gaps, nullptr);
+                                     contacts, capacity, count, stats, gaps, nullptr, 0);
 }
 
 int egg_batch_contacts(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
                        const egg_pair *pairs, int npairs, int level, const egg_options *opt, int threads,
                        int *which, egg_contact *contacts, int capacity, int *count, egg_batch_stats *stats) {
     return egg_batch_contacts_hinted(n, shapes, nshapes, shape_of, poses, pairs, npairs, level, opt, threads, which,
-                                     contacts, capacity, count, stats, nullptr, nullptr);
+                                     contacts, capacity, count, stats, nullptr, nullptr, 0);
 }
 
 const char *egg_strerror(int status) {

@@ -93,11 +93,11 @@ inline void fill_lane(LaneSearch &L, int l, const egg_shape &A, const egg_shape 
 
 // The contact of pairs[k], slot k - begin of the chunk.
 EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                                Level level, bool gaps, double *hints, Chunk &ch) {
+                                Level level, bool gaps, double *hints, bool warm, Chunk &ch) {
     if (hints && (level != Level::kDepth || set.solver != EGG_SOLVER_NEWTON))  // (not used: none after the call)
         for (int k = begin; k < end; ++k) hints[EGG_HINT_DOUBLES * k] = hints[EGG_HINT_DOUBLES * k + 1] = 0.0;
     if (level == Level::kDepth)
-        return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr, hints);
+        return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr, hints, warm);
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
         ch.out[slot] = egg_contact{};
@@ -194,7 +194,7 @@ int batch_contacts(const Scene &sc, const egg_pair *pairs, int npairs, const Set
     for (int c = 0; c < nchunks; ++c) {
         Chunk ch;
         const int begin = c * kChunk, end = npairs - begin < kChunk ? npairs : begin + kChunk;
-        solve_chunk(sc, pairs, begin, end, set, level, out.gaps || out.hints, out.hints, ch);
+        solve_chunk(sc, pairs, begin, end, set, level, out.gaps || out.hints, out.hints, out.warm, ch);
 #ifdef _OPENMP
 #pragma omp ordered
 #endif

@@ -28,6 +28,7 @@ struct BatchOut {
     double *gaps;            // per candidate pair (egg_batch_contacts_gaps), or NULL
     double *hints;           // EGG_HINT_DOUBLES per candidate pair, read and written
                              // (egg_batch_contacts_hinted; needs gaps), or NULL
+    bool warm;               // and a hint that does not settle its pair starts its search
 };
 
 int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,
@@ -37,8 +38,10 @@ int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const 
 // begin] as penetration_query gives them, to the bit; phase 0 in lock-step
 // (penetration.cpp).  gap[k - begin] (gap may be NULL): the pair's proved
 // gap, 0 where none (proved_gap, query.hpp).  hints (NULL, or with gap):
-// pair k's at hints + EGG_HINT_DOUBLES k, tried first, then rewritten.
+// pair k's at hints + EGG_HINT_DOUBLES k, tried first, then rewritten;
+// warm: a hint that does not settle its pair starts the pair's first
+// descent, and a touching pair's answer is its next hint.
 void penetration_chunk(const Scene &scene, const egg_pair *pairs, int begin, int end, const Settings &set,
-                       egg_contact *out, bool *rejected, double *gap, double *hints);
+                       egg_contact *out, bool *rejected, double *gap, double *hints, bool warm);
 
 }  // namespace egg

@@ -870,6 +870,18 @@ double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, d
     return facing_gap(s1, s2, T, nc, ns, w1.c, w1.s, w2.c, w2.s);
 }
 
+// A pair's state as its hint: the direction (egg 2's frame) turned into
+// the world's, the points' (cos t, sin t) as they are.
+inline void write_hint(const PairFrame &f, double nc, double ns, double c1, double sn1, double c2, double sn2,
+                       double *h) {
+    h[0] = f.c2 * nc - f.sn2 * ns;
+    h[1] = f.sn2 * nc + f.c2 * ns;
+    h[2] = c1;
+    h[3] = sn1;
+    h[4] = c2;
+    h[5] = sn2;
+}
+
 // A hint's (x, y) made unit, false unless it is nearly so already (a hint
 // is a caller's guess: whatever it holds, only boundary points and a unit
 // direction enter the bound).
@@ -882,6 +894,17 @@ inline bool hint_unit(const double *h, double *x, double *y) {
     return true;
 }
 
+// A hint as a start of the first descent (egg 2's frame); false where it
+// holds none.
+bool hint_start(const PairFrame &f, const double *h, CentreLine *st) {
+    double nx, ny;
+    if (!hint_unit(h, &nx, &ny) || !hint_unit(h + 2, &st->c1, &st->sn1) || !hint_unit(h + 4, &st->c2, &st->sn2))
+        return false;
+    st->nc = f.c2 * nx + f.sn2 * ny;
+    st->ns = f.c2 * ny - f.sn2 * nx;
+    return true;
+}
+
 // The gap a pair's hint proves now (egg_batch_contacts_hinted), 0 if none:
 // the bound at its points along its direction, in today's poses.  A gap
 // below kHintFloor of the smaller b does not count: there the pair is left
@@ -890,10 +913,8 @@ inline bool hint_unit(const double *h, double *x, double *y) {
 // step of joint_mtd's (downhill, as phase 0), so that from call to call it
 // follows the pair's separating direction (the next call proves it anew).
 constexpr double kHintFloor = 1e-9;
-double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, double *h) {
-    double nx, ny, c1, sn1, c2, sn2;
-    if (!hint_unit(h, &nx, &ny) || !hint_unit(h + 2, &c1, &sn1) || !hint_unit(h + 4, &c2, &sn2)) return 0.0;
-    double nc = f.c2 * nx + f.sn2 * ny, ns = f.c2 * ny - f.sn2 * nx;  // (egg 2's frame)
+double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, const CentreLine &st, double *h) {
+    double nc = st.nc, ns = st.ns, c1 = st.c1, sn1 = st.sn1, c2 = st.c2, sn2 = st.sn2;
     const JointPoint j = joint_point(s1, s2, f.T12, nc, ns, c1, sn1, c2, sn2);
     NearMiss<double> b;
     if (!proves_apart(j, s1, s2, &b)) return 0.0;
@@ -905,8 +926,7 @@ double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, do
         rotate(&nc, &ns, dphi);
         rotate(&c1, &sn1, dt1);
         rotate(&c2, &sn2, dt2);
-        const double hint[EGG_HINT_DOUBLES] = {f.c2 * nc - f.sn2 * ns, f.sn2 * nc + f.c2 * ns, c1, sn1, c2, sn2};
-        for (int m = 0; m < EGG_HINT_DOUBLES; ++m) h[m] = hint[m];
+        write_hint(f, nc, ns, c1, sn1, c2, sn2, h);
     }
     return g;
 }
@@ -1149,7 +1169,7 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
 // is written (a separate instance: the plain batch's code stays as it was).
 template <bool kGaps>
 EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                      egg_contact *out, bool *rejected, double *gap, double *hints) {
+                      egg_contact *out, bool *rejected, double *gap, double *hints, bool warm) {
     if constexpr (kGaps)
         for (int k = begin; k < end; ++k) gap[k - begin] = 0.0;
     auto one_at_a_time = [&](int k) {
@@ -1165,6 +1185,12 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
     DepthLanes L;
     PairFrame frames[kDepthLanes];
     int which[kDepthLanes], n = 0;
+    // lane l's direction and points as its pair's hint
+    auto lane_hint = [&](int l) {
+        write_hint(frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l), DepthLanes::at(L.c1, l),
+                   DepthLanes::at(L.sn1, l), DepthLanes::at(L.c2, l), DepthLanes::at(L.sn2, l),
+                   hints + EGG_HINT_DOUBLES * which[l]);
+    };
     // the lanes' results, as penetration_impl writes them
     auto flush = [&]() {
         L.pad(n);
@@ -1185,20 +1211,12 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
                 if constexpr (kGaps) {
                     const double room = DepthLanes::at(L.room, l);
                     if (room > 0.0) gap[which[l] - begin] = proved_gap(-depth - DepthLanes::at(L.slack, l) / room, s1, s2);
-                    if (hints && gap[which[l] - begin] > 0.0) {
-                        // the lane's last direction (world) and points: the next call's guess
-                        double *const h = hints + EGG_HINT_DOUBLES * which[l];
-                        const double nc = DepthLanes::at(L.nc, l), ns = DepthLanes::at(L.ns, l);
-                        h[0] = frames[l].c2 * nc - frames[l].sn2 * ns;
-                        h[1] = frames[l].sn2 * nc + frames[l].c2 * ns;
-                        h[2] = DepthLanes::at(L.c1, l);
-                        h[3] = DepthLanes::at(L.sn1, l);
-                        h[4] = DepthLanes::at(L.c2, l);
-                        h[5] = DepthLanes::at(L.sn2, l);
-                    }
+                    if (hints && gap[which[l] - begin] > 0.0) lane_hint(l);  // (the next call's guess)
                 }
                 continue;
             }
+            if constexpr (kGaps)
+                if (hints && warm) lane_hint(l);  // (the next call's start)
             c.touching = 1;
             c.overlap = depth;
             write_points(s2, sc.poses[p.j], frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l),
@@ -1211,21 +1229,26 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         const egg_pair &p = pairs[k];
         const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
         out[k - begin] = egg_contact{};
+        CentreLine st;
+        bool hinted = false;  // st holds the pair's hint
         PairFrame f;
         const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         rejected[k - begin] = apart;
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
         if constexpr (kGaps) {
             // a hint that proves the pair apart settles it; any other is
-            // spent (its direction made zero: none)
+            // spent (its direction made zero: none), or with warm the
+            // first descent's start
             double *const h = hints ? hints + EGG_HINT_DOUBLES * k : nullptr;
             if (h && (h[0] != 0.0 || h[1] != 0.0)) {
-                const double g = apart ? 0.0 : hint_gap(s1, s2, f, h);
+                hinted = !apart && hint_start(f, h, &st);
+                const double g = hinted ? hint_gap(s1, s2, f, st, h) : 0.0;
                 if (g > 0.0) {
                     gap[k - begin] = g;
                     continue;
                 }
                 h[0] = h[1] = 0.0;
+                hinted = hinted && warm;
             }
         }
         if (apart) {
@@ -1233,8 +1256,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             continue;
         }
         if (axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) continue;
-        CentreLine st;
-        if (both_circles(s1, s2) || !centre_line_start(s1, s2, f.T12, &st)) {
+        if (both_circles(s1, s2) || (!hinted && !centre_line_start(s1, s2, f.T12, &st))) {
             one_at_a_time(k);
             continue;
         }
@@ -1248,18 +1270,18 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
 
 EGG_HOT_CLONES void chunk_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
                                egg_contact *out, bool *rejected) {
-    chunk<false>(sc, pairs, begin, end, set, out, rejected, nullptr, nullptr);
+    chunk<false>(sc, pairs, begin, end, set, out, rejected, nullptr, nullptr, false);
 }
 EGG_HOT_CLONES void chunk_gaps_impl(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                                    egg_contact *out, bool *rejected, double *gap, double *hints) {
-    chunk<true>(sc, pairs, begin, end, set, out, rejected, gap, hints);
+                                    egg_contact *out, bool *rejected, double *gap, double *hints, bool warm) {
+    chunk<true>(sc, pairs, begin, end, set, out, rejected, gap, hints, warm);
 }
 
 }  // namespace
 
 void penetration_chunk(const Scene &sc, const egg_pair *pairs, int begin, int end, const Settings &set,
-                       egg_contact *out, bool *rejected, double *gap, double *hints) {
-    if (gap) chunk_gaps_impl(sc, pairs, begin, end, set, out, rejected, gap, hints);
+                       egg_contact *out, bool *rejected, double *gap, double *hints, bool warm) {
+    if (gap) chunk_gaps_impl(sc, pairs, begin, end, set, out, rejected, gap, hints, warm);
     else chunk_impl(sc, pairs, begin, end, set, out, rejected);
 }
 

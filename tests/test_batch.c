@@ -258,8 +258,62 @@ static double largest_turn(const double *v, int n) {
    call is egg_batch_contacts_hinted's with them, which gives the same but
    stats.iterations, at most egg_batch_contacts' (*spent: the ratio of the
    apart pairs' parts). */
+/* Warm-started contacts (c1, w1) against the cold ones (c0, w0): both
+   within the depth's accuracy bars of the truth (README, "Accuracy of
+   egg_penetration_query": depth 1e-9 b + 1e-6 depth, normal 1.2e-9 rad,
+   points 1e-8 of the size), so within twice them of each other (the
+   normal, 3e-9), and the same pairs touch but for overlaps below 1e-9 b
+   (b the smaller).  Every 16th pair also against the long-double
+   reference, ref_mtd: depth within its bar.  *spent: the iterations, warm
+   over cold, of the touching pairs that the first descent answers cold
+   (the others' full search does not start from a hint). */
+static void warm_contacts_match(const test_scene *sc, const egg_pair *pairs, const egg_contact *c0, const int *w0,
+                                int n0, const egg_contact *c1, const int *w1, int n1, double *spent) {
+    int a = 0, b = 0, both = 0;
+    double cold = 0.0, hot = 0.0, worst[3] = {0.0, 0.0, 0.0};
+    while (a < n0 || b < n1) {
+        const int k = a < n0 && (b >= n1 || w0[a] <= w1[b]) ? w0[a] : w1[b];
+        const egg_shape *s1 = &sc->shapes[sc->shape_of[pairs[k].i]], *s2 = &sc->shapes[sc->shape_of[pairs[k].j]];
+        const egg_pose *q1 = &sc->poses[pairs[k].i], *q2 = &sc->poses[pairs[k].j];
+        const double bmin = fmin(s1->b, s2->b), size = fmax(s1->a, s2->a);
+        const int in0 = a < n0 && w0[a] == k, in1 = b < n1 && w1[b] == k;
+        if (in0 && in1) {
+            const egg_contact *x = &c0[a], *y = &c1[b];
+            const double dd = fabs(x->overlap - y->overlap) / (2e-9 * bmin + 2e-6 * x->overlap);
+            const double dn = fmax(fabs(x->normal[0] - y->normal[0]), fabs(x->normal[1] - y->normal[1])) / 3e-9;
+            const double dp = fmax(fabs(x->point[0] - y->point[0]), fabs(x->point[1] - y->point[1])) / (2e-8 * size);
+            worst[0] = fmax(worst[0], dd);
+            worst[1] = fmax(worst[1], dn);
+            worst[2] = fmax(worst[2], dp);
+            if (!(dd <= 1.0 && dn <= 1.0 && dp <= 1.0))
+                fail_msg("pair %d: warm against cold, depth %.3g, normal %.3g, point %.3g of their bars", k, dd, dn, dp);
+            if (both++ % 16 == 0) {
+                ref_egg e1, e2;
+                long double n[2], p1[2], p2[2], depth;
+                ref_make(&e1, s1->a, s1->b, s1->K, q1->x, q1->y, q1->theta);
+                ref_make(&e2, s2->a, s2->b, s2->K, q2->x, q2->y, q2->theta);
+                depth = ref_mtd(&e1, &e2, n, p1, p2);
+                if (!(fabsl(y->overlap - depth) <= 1e-9 * bmin + 1e-6 * depth))
+                    fail_msg("pair %d: warm depth %.17g, the reference's %.17Lg", k, y->overlap, depth);
+            }
+            if (x->iterations <= 60) { /* (answered by the first descent: at most 30 steps) */
+                cold += x->iterations;
+                hot += y->iterations;
+            }
+        } else {
+            const double overlap = in0 ? c0[a].overlap : c1[b].overlap;
+            if (!(overlap <= 1e-9 * bmin)) fail_msg("pair %d touches only %s, by %.3g", k, in0 ? "cold" : "warm", overlap);
+        }
+        a += in0;
+        b += in1;
+    }
+    print_message("warm: %d and %d touching pairs; warm against cold, of their bars: depth %.2g, normal %.2g, "
+                  "point %.2g\n", n0, n1, worst[0], worst[1], worst[2]);
+    *spent = cold > 0.0 ? hot / cold : 1.0;
+}
+
 static void check_gaps_hinted(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
-                              double *hints, double *share, double *spent) {
+                              double *hints, int warm, double *share, double *spent) {
     const size_t m = (size_t)(np > 0 ? np : 1);
     egg_contact *c0 = (egg_contact *)malloc(m * sizeof(egg_contact)), *c1 = (egg_contact *)malloc(m * sizeof(egg_contact));
     int *w0 = (int *)malloc(m * sizeof(int)), *w1 = (int *)malloc(m * sizeof(int));
@@ -274,16 +328,23 @@ static void check_gaps_hinted(const test_scene *sc, const egg_pair *pairs, int n
                      EGG_OK);
     if (hints)
         assert_int_equal(egg_batch_contacts_hinted(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
-                                                   level, opt, 2, w1, c1, np, &n1, &st1, gaps, hints),
+                                                   level, opt, 2, w1, c1, np, &n1, &st1, gaps, hints, warm),
                          EGG_OK);
     else
         assert_int_equal(egg_batch_contacts_gaps(sc->n, sc->shapes, sc->nshapes, sc->shape_of, sc->poses, pairs, np,
                                                  level, opt, 2, w1, c1, np, &n1, &st1, gaps),
                          EGG_OK);
-    assert_int_equal(n0, n1);
-    assert_memory_equal(c0, c1, (size_t)n0 * sizeof(egg_contact));
-    assert_memory_equal(w0, w1, (size_t)n0 * sizeof(int));
-    {   /* the apart pairs' iterations (the touching ones' are the same) */
+    if (warm) {
+        /* the same touching pairs, each contact within WARM_DIGITS of the cold one's */
+        warm_contacts_match(sc, pairs, c0, w0, n0, c1, w1, n1, spent);
+        st1.iterations = st0.iterations;
+        st1.touching = st0.touching;
+    } else {
+        assert_int_equal(n0, n1);
+        assert_memory_equal(c0, c1, (size_t)n0 * sizeof(egg_contact));
+        assert_memory_equal(w0, w1, (size_t)n0 * sizeof(int));
+    }
+    if (!warm) {   /* the apart pairs' iterations (the touching ones' are the same) */
         double touching_iterations = 0.0;
         for (k = 0; k < n0; ++k) touching_iterations += c0[k].iterations;
         *spent = st0.iterations > touching_iterations
@@ -345,7 +406,7 @@ static void check_gaps_hinted(const test_scene *sc, const egg_pair *pairs, int n
 static void check_gaps(const test_scene *sc, const egg_pair *pairs, int np, int level, const egg_options *opt,
                        double *share) {
     double spent = 0.0;
-    check_gaps_hinted(sc, pairs, np, level, opt, NULL, share, &spent);
+    check_gaps_hinted(sc, pairs, np, level, opt, NULL, 0, share, &spent);
 }
 
 /* Gaps on a Verlet list (pairs beyond the bounding circles too) of a gas
@@ -389,6 +450,55 @@ static void test_batch_gaps(void **state) {
     }
 }
 
+/* A scene for the hinted calls: its Verlet list (margin 0.2), hints
+   (none), and steps that move each egg by up to `reach` of its rbound and
+   turn it by up to `reach` radians, checked after each call
+   (check_gaps_hinted, warm or not: nearly every apart pair with a gap) and,
+   after the first, *spent below `limit`. */
+typedef struct hinted_scene {
+    test_scene sc;
+    egg_pair *p;
+    int np;
+    double *hints;
+    test_rng r;
+} hinted_scene;
+
+static void hinted_make(hinted_scene *h, unsigned long long seed, double spacing) {
+    int need = 0;
+    assert_true(scene_make(&h->sc, 300, 8, seed, 0.97, 3.5, spacing, 0.0));
+    egg_broad_phase(h->sc.n, h->sc.shapes, h->sc.nshapes, h->sc.shape_of, h->sc.poses, 0.2, NULL, 0, &need);
+    h->p = (egg_pair *)malloc((size_t)need * sizeof(egg_pair));
+    h->hints = (double *)calloc((size_t)need * EGG_HINT_DOUBLES, sizeof(double));
+    assert_int_equal(egg_broad_phase(h->sc.n, h->sc.shapes, h->sc.nshapes, h->sc.shape_of, h->sc.poses, 0.2, h->p,
+                                     need, &h->np),
+                     EGG_OK);
+    h->r.s = seed * 7 + 1;
+}
+
+static void hinted_steps(hinted_scene *h, int steps, double reach, int warm, double limit, const char *what) {
+    int step, k;
+    for (step = 0; step < steps; ++step) {
+        double share = 0.0, spent = 1.0;
+        check_gaps_hinted(&h->sc, h->p, h->np, EGG_LEVEL_DEPTH, NULL, h->hints, warm, &share, &spent);
+        print_message("%s: step %d, %d pairs: %.3f of the apart ones have a gap, iterations %.3f of the cold "
+                      "call's\n", what, step, h->np, share, spent);
+        assert_true(share > 0.95);
+        if (step > 0) assert_true(spent < limit);
+        for (k = 0; k < h->sc.n; ++k) {
+            const double d = reach * h->sc.shapes[h->sc.shape_of[k]].rbound;
+            h->sc.poses[k].x += rng_range(&h->r, -d, d);
+            h->sc.poses[k].y += rng_range(&h->r, -d, d);
+            h->sc.poses[k].theta += rng_range(&h->r, -reach, reach);
+        }
+    }
+}
+
+static void hinted_free(hinted_scene *h) {
+    free(h->hints);
+    free(h->p);
+    scene_free(&h->sc);
+}
+
 /* egg_batch_contacts_hinted over a gas moving for some steps, each call
    with the hints the last one wrote: egg_batch_contacts' contacts to the
    bit, gaps that hold (check_gaps), and fewer iterations.  Then hints of
@@ -397,55 +507,49 @@ static void test_batch_gaps(void **state) {
    give the same; the GP levels and the GSL solver make every hint none
    (its direction zero). */
 static void test_batch_hints(void **state) {
-    test_scene sc;
-    test_rng r = {4242};
-    int need = 0, np = 0, step, k, l;
-    egg_pair *p;
-    double *hints, share = 0.0, spent = 1.0;
+    hinted_scene h;
+    int k, l;
+    double share = 0.0, spent = 1.0;
     egg_options gsl = options_with(EGG_SOLVER_GSL);
     (void)state;
-    assert_true(scene_make(&sc, 300, 8, 610, 0.97, 3.5, 0.75, 0.0));
-    egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.2, NULL, 0, &need);
-    p = (egg_pair *)malloc((size_t)need * sizeof(egg_pair));
-    hints = (double *)calloc((size_t)need * EGG_HINT_DOUBLES, sizeof(double));
-    assert_int_equal(egg_broad_phase(sc.n, sc.shapes, sc.nshapes, sc.shape_of, sc.poses, 0.2, p, need, &np), EGG_OK);
-    for (step = 0; step < 6; ++step) {
-        check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
-        print_message("hints: step %d, %d pairs: %.3f of the apart ones have a gap, iterations %.3f of the cold "
-                      "call's (apart pairs)\n", step, np, share, spent);
-        assert_true(share > 0.95);
-        if (step > 0) assert_true(spent < 0.5);
-        for (k = 0; k < sc.n; ++k) { /* each egg moves by up to 2% of its rbound and turns by up to 0.02 */
-            const double reach = 0.02 * sc.shapes[sc.shape_of[k]].rbound;
-            sc.poses[k].x += rng_range(&r, -reach, reach);
-            sc.poses[k].y += rng_range(&r, -reach, reach);
-            sc.poses[k].theta += rng_range(&r, -0.02, 0.02);
-        }
-    }
-    for (k = 0; k < np; ++k)
+    hinted_make(&h, 610, 0.75);
+    hinted_steps(&h, 6, 0.02, 0, 0.5, "hints (apart pairs' iterations)");
+    for (k = 0; k < h.np; ++k)
         for (l = 0; l < EGG_HINT_DOUBLES; l += 2) {
             /* the last call's hints turned by up to 0.3 and stretched, or (none) anywhere */
-            double *h = &hints[EGG_HINT_DOUBLES * k + l];
-            const double t = h[0] == 0.0 && h[1] == 0.0 ? rng_range(&r, -3.2, 3.2) : atan2(h[1], h[0]) + rng_range(&r, -0.3, 0.3);
-            const double length = rng_range(&r, 0.6, 1.6);
-            h[0] = length * cos(t);
-            h[1] = length * sin(t);
+            double *v = &h.hints[EGG_HINT_DOUBLES * k + l];
+            const double t = v[0] == 0.0 && v[1] == 0.0 ? rng_range(&h.r, -3.2, 3.2)
+                                                        : atan2(v[1], v[0]) + rng_range(&h.r, -0.3, 0.3);
+            const double length = rng_range(&h.r, 0.6, 1.6);
+            v[0] = length * cos(t);
+            v[1] = length * sin(t);
         }
-    check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
+    check_gaps_hinted(&h.sc, h.p, h.np, EGG_LEVEL_DEPTH, NULL, h.hints, 0, &share, &spent);
     print_message("hints turned and stretched: %.3f of the apart ones have a gap, iterations %.3f\n", share, spent);
-    for (k = 0; k < np * EGG_HINT_DOUBLES; ++k) {
+    for (k = 0; k < h.np * EGG_HINT_DOUBLES; ++k) {
         static const double odd[] = {0.0, 1e300, -1e-300, 0.9, 3.0};
-        hints[k] = k % 7 == 0 ? NAN : k % 11 == 0 ? INFINITY : odd[k % 5];
+        h.hints[k] = k % 7 == 0 ? NAN : k % 11 == 0 ? INFINITY : odd[k % 5];
     }
-    check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, NULL, hints, &share, &spent);
-    check_gaps_hinted(&sc, p, np, EGG_LEVEL_CONTACT, NULL, hints, &share, &spent);
-    for (k = 0; k < np; ++k) assert_true(hints[EGG_HINT_DOUBLES * k] == 0.0 && hints[EGG_HINT_DOUBLES * k + 1] == 0.0);
-    hints[0] = 1.0;
-    check_gaps_hinted(&sc, p, np, EGG_LEVEL_DEPTH, &gsl, hints, &share, &spent);
-    for (k = 0; k < np; ++k) assert_true(hints[EGG_HINT_DOUBLES * k] == 0.0 && hints[EGG_HINT_DOUBLES * k + 1] == 0.0);
-    free(hints);
-    free(p);
-    scene_free(&sc);
+    check_gaps_hinted(&h.sc, h.p, h.np, EGG_LEVEL_DEPTH, NULL, h.hints, 0, &share, &spent);
+    check_gaps_hinted(&h.sc, h.p, h.np, EGG_LEVEL_CONTACT, NULL, h.hints, 0, &share, &spent);
+    for (k = 0; k < h.np; ++k) assert_true(h.hints[EGG_HINT_DOUBLES * k] == 0.0 && h.hints[EGG_HINT_DOUBLES * k + 1] == 0.0);
+    h.hints[0] = 1.0;
+    check_gaps_hinted(&h.sc, h.p, h.np, EGG_LEVEL_DEPTH, &gsl, h.hints, 0, &share, &spent);
+    for (k = 0; k < h.np; ++k) assert_true(h.hints[EGG_HINT_DOUBLES * k] == 0.0 && h.hints[EGG_HINT_DOUBLES * k + 1] == 0.0);
+    hinted_free(&h);
+}
+
+/* Warm: a crowded scene moving for some steps, each call with the hints
+   the last wrote (touching pairs' among them): the same touching pairs as
+   the cold batch, contacts within WARM_DIGITS, gaps that hold, and the
+   touching pairs' searches cheaper. */
+static void test_batch_warm(void **state) {
+    hinted_scene h;
+    (void)state;
+    hinted_make(&h, 611, 0.75);
+    /* each egg moves by up to 0.5% of its rbound a step */
+    hinted_steps(&h, 6, 0.005, 1, 0.8, "warm (the first descent's touching pairs' iterations)");
+    hinted_free(&h);
 }
 
 /* Other solvers and tolerances go through the batch too. */
@@ -653,6 +757,7 @@ int main(void) {
         cmocka_unit_test(test_batch_depth),
         cmocka_unit_test(test_batch_gaps),
         cmocka_unit_test(test_batch_hints),
+        cmocka_unit_test(test_batch_warm),
         cmocka_unit_test(test_batch_options),
         cmocka_unit_test(test_batch_threads),
         cmocka_unit_test(test_batch_buffer_too_small),

@@ -133,14 +133,22 @@ contains
     ! hinted: with no hints, the gaps of egg_batch_contacts_gaps; then with the hints it wrote
     hints = 0d0
     st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
-                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints)
+                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints, warm=0)
     call check(st == EGG_ERANGE .and. i == k .and. all(hinted_gaps(1:count + 1) == gaps(1:count + 1)), &
                'batch hinted: no hints, the gaps of egg_batch_contacts_gaps')
     st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
-                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints)
+                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints, warm=0)
     call check(st == EGG_ERANGE .and. i == k .and. all(hints(1:2, which(1:k) + 1) == 0d0) .and. &
                hinted_gaps(count + 1) > 0d0 .and. hinted_gaps(count + 1) < 3d0, &
                'batch hinted: hints written, none for the touching pairs')
+    ! warm: the touching pairs' answers become their hints, and start the next call
+    st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
+                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints, warm=1)
+    call check(st == EGG_ERANGE .and. i == k .and. all(hints(1, which(1:k) + 1) /= 0d0 .or. &
+               hints(2, which(1:k) + 1) /= 0d0), 'batch hinted, warm: the touching pairs hinted')
+    st = egg_batch_contacts_hinted(n, shapes, 2, shape_of, poses, pairs, count + 1, EGG_LEVEL_DEPTH, threads=1, &
+                                   capacity=0, count=i, gaps=hinted_gaps, hints=hints, warm=2)
+    call check(st == EGG_EINVAL, 'batch hinted: warm 2 refused')
     call egg_options_default(o)
     st = egg_batch_contacts(n, shapes, 2, shape_of, poses, pairs, count, EGG_LEVEL_TOUCHING, o, 2, &
                             contacts=contacts, capacity=1, count=i)

@@ -76,6 +76,8 @@ scene "dimension 2" "$good_pair max_iter 1e9" "$good_shapes" > max_iter_too_larg
 case_ max_iter_too_large "max_iter must be a whole number from 1 to 100000"
 scene "dimension 2" "$good_pair gaps maybe" "$good_shapes" > gaps_not_yes_or_no.in
 case_ gaps_not_yes_or_no "gaps must be yes or no"
+scene "dimension 2" "$good_pair warm maybe" "$good_shapes" > warm_not_yes_or_no.in
+case_ warm_not_yes_or_no "warm must be yes or no"
 # the styles' one number parser: a word, a negative number, a shape's number
 scene "dimension 2" "pair_style egg kn stiff kt 3e3 gamman 10 gammat 10 mu 0.5" "$good_shapes" > kn_not_a_number.in
 case_ kn_not_a_number "kn must be a positive number, not 'stiff'"

@@ -493,8 +493,14 @@ void crowd()
 // ---- gaps: leaving out the neighbours still proved apart changes nothing ----
 
 // A granular gas of eggs on 2 ranks (the bench's, 30 x 30, periodic) with
-// gaps yes (the default) and gaps no, side by side: the same state to the
-// bit, forces included, every 25 steps; most neighbours left out.
+// gaps yes and gaps no, side by side: with warm no, the same state to the
+// bit, forces included, every 25 steps; with warm yes (the default: each
+// depth search starts at its neighbour's hint, the same minimum found to
+// the same tolerance, not to the bit: contacts that differ within the
+// depth's accuracy bars, about 1e-9 of the size, which the collisions of
+// 400 steps carry into the positions) positions within 1e-11 m (1e-8 of
+// the size; measured 1.3e-12) and forces within 1e-6 of the largest
+// (measured 9e-9); most neighbours left out.
 void gaps()
 {
     int me;
@@ -509,7 +515,7 @@ void gaps()
                    "variable kind atom 1+v_cell-3*floor(v_cell/3)\nset group all type v_kind\n"
                    "variable vx atom 0.3*sin(x*2711+y*1009)\nvariable vy atom 0.3*cos(x*1297+y*3001)\n"
                    "set group all vx v_vx vy v_vy\n"
-                   "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5 gaps ") +
+                   "pair_style egg kn 4e5 kt 1.1e5 gamman 1.2e4 gammat 6e3 mu 0.5 ") +
                gaps +
                "\npair_coeff 1 1 0.0010 0.0007 0.95\npair_coeff 2 2 0.0011 0.0004 0.00\n"
                "pair_coeff 3 3 0.0009 0.0007 0.80\nfix integrate all nve/egg density 2500\nfix plane all enforce2d\n"
@@ -517,19 +523,28 @@ void gaps()
                "variable angle atom 6.283185307*(v_golden-floor(v_golden))\n"
                "set group all property/atom eggTheta v_angle\ntimestep 2e-5\n";
     };
-    Instance with(MPI_COMM_WORLD), without(MPI_COMM_WORLD);
-    with.run(gas("yes"));
-    without.run(gas("no"));
+    Instance with(MPI_COMM_WORLD), without(MPI_COMM_WORLD), warm(MPI_COMM_WORLD);
+    with.run(gas("gaps yes warm no"));
+    without.run(gas("gaps no"));
+    warm.run(gas("gaps yes"));
     egg_host::PairEgg *pair = egg_host::find_pair_egg(with.lmp, "host_check gaps");
     bool same = true;
+    double moved = 0.0, pushed = 0.0;
     long long left_out = 0, neighbours = 0;
     int contacts = 0;
     for (int step = 0; step < 400; step += 25) {
         with.run("run 25");
         without.run("run 25");
-        const State a = gather(with), b = gather(without);
+        warm.run("run 25");
+        const State a = gather(with), b = gather(without), w = gather(warm);
         if (me == 0 && (a.atoms.size() != b.atoms.size() || largest_difference(a, b, 0, 8, nullptr) != 0.0))
             same = false;
+        if (me == 0) {
+            double fmax = 0.0;
+            moved = std::max(moved, largest_difference(w, b, 0, 2, nullptr));
+            const double df = largest_difference(w, b, 5, 7, &fmax);
+            pushed = std::max(pushed, fmax > 0.0 ? df / fmax : df);
+        }
         long long mine[2] = {pair->skipped(), pair->neighbours()}, all[2] = {0, 0};
         MPI_Allreduce(mine, all, 2, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
         left_out += all[0];
@@ -542,9 +557,14 @@ void gaps()
         char what[300];
         std::snprintf(what, sizeof what,
                       "gaps: a gas of 900 eggs on 2 ranks, 400 steps (%d contacts at the 16 checks): gaps yes and no "
-                      "the same to the bit",
+                      "the same to the bit (warm no)",
                       contacts);
         check(same && contacts > 100, what);
+        std::snprintf(what, sizeof what,
+                      "gaps: warm yes against gaps no: positions within %.2g m (allowed 1e-11), forces within %.2g "
+                      "of the largest (allowed 1e-6)",
+                      moved, pushed);
+        check(moved <= 1e-11 && pushed <= 1e-6, what);
         std::snprintf(what, sizeof what, "gaps: %.2f of the neighbours left out (the last step of each 25), needed 0.5",
                       static_cast<double>(left_out) / static_cast<double>(neighbours > 0 ? neighbours : 1));
         check(left_out > neighbours / 2, what);

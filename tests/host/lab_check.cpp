@@ -154,7 +154,8 @@ std::string sample_scene(const std::string &extra)
                "communicate single vel yes\nprocessors * 1 1\n"
                "region box block -0.001 0.041 -0.001 0.041 -0.001 0.001 units box\ncreate_box 2 box\n"
                "neighbor 0.0003 bin\nneigh_modify delay 0\n"
-               "pair_style egg kn 1e6 kt 2.5e5 gamman 5e3 gammat 2.5e3 mu 0.5\n"
+               // (warm no: cold searches, so that the rows are egg_batch_contacts' to the bit)
+               "pair_style egg kn 1e6 kt 2.5e5 gamman 5e3 gammat 2.5e3 mu 0.5 warm no\n"
                "pair_coeff 1 1 0.0012 0.0008 0.6\npair_coeff 2 2 0.0010 0.0010 0\n"
                "fix integrate all nve/egg density 2500\nfix plane all enforce2d\n"
                "region inside block 0 0.04 0 0.04 -0.001 0.001 units box\n"
