@@ -171,21 +171,31 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
         }
         {   /* the gaps' call, and the hinted one with hints of any value (the wall's numbers, as
                they are or as directions) and then with those it wrote: the batch's answer, and
-               a gap that holds */
+               a gap that holds; then warm, with the hints written by a warm call: with the
+               default options, the depth's answer to its accuracy (README) */
             double hints[EGG_HINT_DOUBLES];
             int h;
             for (h = 0; h < EGG_HINT_DOUBLES; ++h)
                 hints[h] = !(in.flags & 32) ? in.wall[h % 4] : h % 2 ? sin(in.wall[h / 2]) : cos(in.wall[h / 2]);
-            for (h = 0; h < 3; ++h) {
+            for (h = 0; h < 5; ++h) {
                 egg_contact gc[2];
                 int gw[2], gn = -1;
                 double gap = -1.0;
+                const int warm = h >= 3;
                 const int gst = h == 0 ? egg_batch_contacts_gaps(2, shapes, 2, shape_of, poses, pairs, 1, level, o, 1,
                                                                  gw, gc, 2, &gn, NULL, &gap)
                                        : egg_batch_contacts_hinted(2, shapes, 2, shape_of, poses, pairs, 1, level, o,
-                                                                   1, gw, gc, 2, &gn, NULL, &gap, hints, 0);
-                if (gst != bst ||
-                    (bst != EGG_EINVAL && (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0))))
+                                                                   1, gw, gc, 2, &gn, NULL, &gap, hints, warm);
+                if (gst != bst) abort();
+                if (warm && bst != EGG_EINVAL && o == NULL && level == EGG_LEVEL_DEPTH) {
+                    const double bmin = fmin(s1.b, s2.b);
+                    if (gn != nc && (gn == 1 ? gc[0].overlap : bc[0].overlap) > 1e-9 * bmin) abort();
+                    if (gn == 1 && nc == 1 &&
+                        (fabs(gc[0].overlap - bc[0].overlap) > 2e-9 * bmin + 2e-6 * bc[0].overlap ||
+                         fabs(gc[0].normal[0] - bc[0].normal[0]) > 1e-6 || fabs(gc[0].normal[1] - bc[0].normal[1]) > 1e-6))
+                        abort(); /* warm: the cold contact to the depth's accuracy */
+                } else if (!warm && bst != EGG_EINVAL &&
+                           (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0)))
                     abort(); /* the batch's contacts, to the bit */
                 if (gst != EGG_EINVAL && (!(gap >= 0.0) || !isfinite(gap) || (gn == 1 && gap != 0.0))) abort();
                 if (gst != EGG_EINVAL && dst == EGG_OK && gap > 1e-6 * (s1.rbound + s2.rbound))
