@@ -1229,7 +1229,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         const egg_pair &p = pairs[k];
         const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
         out[k - begin] = egg_contact{};
-        CentreLine st;
+        CentreLine st{};  // (written by hint_start or centre_line_start before the lanes read it)
         bool hinted = false;  // st holds the pair's hint
         PairFrame f;
         const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
