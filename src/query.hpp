@@ -30,15 +30,6 @@
 #else
 #define EGG_COLD
 #endif
-// Not inlined into the clones, so compiled once, for the baseline CPU: for
-// code whose vectorised form GCC fuses into a multiply-add despite
-// -ffp-contract=off (its SLP complex-multiply pattern, vfmaddsub, in the
-// x86-64-v3 clone: three rotations side by side).
-#if defined(__GNUC__)
-#define EGG_BASELINE __attribute__((noinline))
-#else
-#define EGG_BASELINE
-#endif
 // Off the hot path but still searching (deep pairs): not inlined into the hot
 // clone, and cloned and flattened itself, so that it runs the same code as
 // the hot path's (the baseline clone's costs more instructions).
