@@ -418,8 +418,9 @@ void PairEgg::compute(int eflag, int vflag)
             if (i < nlocal) history_->find(i, tag[j], shear);
             else history_->find(j, tag[i], shear);
         }
-        const PairForce pf = contact_force(law_, en, c.point, c.overlap, bi, bj, meff, update->dt, shear, advance);
-        forces_[k] = pf;
+        // (made in its slot: a copy from a temporary cost a store-forwarding stall)
+        forces_[k] = contact_force(law_, en, c.point, c.overlap, bi, bj, meff, update->dt, shear, advance);
+        const PairForce &pf = forces_[k];
         if (i < nlocal) {
             contact_count_++;
             largest_overlap_ = std::max(largest_overlap_, c.overlap / std::min(shapes_[shape_of_[i]].b, shapes_[shape_of_[j]].b));
