@@ -190,9 +190,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                 if (warm && bst != EGG_EINVAL && o == NULL && level == EGG_LEVEL_DEPTH) {
                     const double bmin = fmin(s1.b, s2.b);
                     if (gn != nc && (gn == 1 ? gc[0].overlap : bc[0].overlap) > 1e-9 * bmin) abort();
+                    /* (the normal only below half the smaller b: a deeper pair's minimum can be
+                       flat to the last digit, a tie, where any of its directions is an answer:
+                       README, "At ties"; e.g. an egg of 1e-47 inside one of 1e43, centres 1e-307
+                       apart) */
                     if (gn == 1 && nc == 1 &&
                         (fabs(gc[0].overlap - bc[0].overlap) > 2e-9 * bmin + 2e-6 * bc[0].overlap ||
-                         fabs(gc[0].normal[0] - bc[0].normal[0]) > 1e-6 || fabs(gc[0].normal[1] - bc[0].normal[1]) > 1e-6))
+                         (bc[0].overlap < 0.5 * bmin && (fabs(gc[0].normal[0] - bc[0].normal[0]) > 1e-6 ||
+                                                         fabs(gc[0].normal[1] - bc[0].normal[1]) > 1e-6))))
                         abort(); /* warm: the cold contact to the depth's accuracy */
                 } else if (!warm && bst != EGG_EINVAL &&
                            (gn != nc || (nc == 1 && memcmp(&gc[0], &bc[0], sizeof bc[0]) != 0)))
