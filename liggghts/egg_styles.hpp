@@ -116,7 +116,7 @@ private:
     std::vector<double> path_;    // by local and ghost atom
     std::vector<double> expiry_;  // by neighbour-list entry
     // and its hint (egg_batch_contacts_hinted): the state that last proved
-    // it apart, meaningful while expiry_ > 0
+    // it apart (meaningful while expiry_ > 0), or with warm its last answer
     std::vector<double> hint_;    // EGG_HINT_DOUBLES by neighbour-list entry
     std::vector<double> hints_;   // EGG_HINT_DOUBLES by candidate pair
     int path_steps_ = 0;          // steps since the paths were last zeroed

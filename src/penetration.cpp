@@ -844,6 +844,12 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
 
 // The depth query, cloned as the pair query is (query.hpp), and internal
 // for the same reason: the clones' dispatcher stays out of the symbols.
+// The gap the near-miss bound proves at j (proved_gap), 0 where it proves none.
+inline double joint_gap(const JointPoint &j, const egg_shape &s1, const egg_shape &s2) {
+    NearMiss<double> b;
+    return proves_apart(j, s1, s2, &b) ? proved_gap(-j.depth - b.slack / b.room, s1, s2) : 0.0;
+}
+
 // The gap that the direction n (egg 2's frame, from egg 1 towards egg 2)
 // proves at egg 1's boundary point (c1, sn1) and egg 2's (c2, sn2), its
 // local (cos t, sin t): the near-miss bound, which holds at any two points
@@ -851,9 +857,7 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
 // along it or it does not separate them.
 double facing_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, double nc, double ns, double c1,
                   double sn1, double c2, double sn2) {
-    const JointPoint j = joint_point(s1, s2, T, nc, ns, c1, sn1, c2, sn2);
-    NearMiss<double> b;
-    return proves_apart(j, s1, s2, &b) ? proved_gap(-j.depth - b.slack / b.room, s1, s2) : 0.0;
+    return joint_gap(joint_point(s1, s2, T, nc, ns, c1, sn1, c2, sn2), s1, s2);
 }
 
 // The gap that the direction n of a search's answer proves: the bound at
@@ -916,9 +920,7 @@ constexpr double kHintFloor = 1e-9;
 double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, const CentreLine &st, double *h) {
     double nc = st.nc, ns = st.ns, c1 = st.c1, sn1 = st.sn1, c2 = st.c2, sn2 = st.sn2;
     const JointPoint j = joint_point(s1, s2, f.T12, nc, ns, c1, sn1, c2, sn2);
-    NearMiss<double> b;
-    if (!proves_apart(j, s1, s2, &b)) return 0.0;
-    const double g = proved_gap(-j.depth - b.slack / b.room, s1, s2);
+    const double g = joint_gap(j, s1, s2);
     if (!(g >= kHintFloor * min2(s1.b, s2.b))) return 0.0;
     double dphi, dt1, dt2, longest;
     bool newton;
