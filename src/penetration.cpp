@@ -1257,7 +1257,9 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             if constexpr (kGaps) gap[k - begin] = circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]);
             continue;
         }
-        if (axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) continue;
+        // (a warm start skips the axes: its pair was touching or nearly so
+        // at the last call, and the descent settles a miss as well)
+        if (!hinted && axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) continue;
         if (both_circles(s1, s2) || (!hinted && !centre_line_start(s1, s2, f.T12, &st))) {
             one_at_a_time(k);
             continue;
