@@ -199,6 +199,9 @@ private:
     int *first_ = nullptr;  // where its run starts in store_
     std::vector<Spring> store_;
     std::vector<Added> added_;  // this step's, in the order of the contacts
+    std::vector<int> owners_;    // the atoms holding springs, the first nowners_, as the last commit left them
+    int nowners_ = 0;            // how many atoms hold springs
+    bool owners_known_ = false;  // owners_ lists them (false once atoms moved in the arrays since)
     int most(int nlocal) const;  // the springs of this rank's atom with the most
 };
 

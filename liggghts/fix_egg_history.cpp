@@ -44,6 +44,7 @@ void FixEggHistory::grow_arrays(int nmax)
 {
     memory->grow(count_, nmax, "egg/history:count");
     memory->grow(first_, nmax, "egg/history:first");
+    owners_known_ = false;  // (atoms are being added)
 }
 
 // (the run stays in the store: j takes i's)
@@ -51,6 +52,7 @@ void FixEggHistory::copy_arrays(int i, int j, int)
 {
     count_[j] = count_[i];
     first_[j] = first_[i];
+    owners_known_ = false;
 }
 
 void FixEggHistory::set_arrays(int i)
@@ -73,6 +75,7 @@ int FixEggHistory::pack_exchange(int i, double *buf)
 
 int FixEggHistory::unpack_exchange(int nlocal, double *buf)
 {
+    owners_known_ = false;
     int m = 0;
     count_[nlocal] = static_cast<int>(buf[m++]);
     first_[nlocal] = static_cast<int>(store_.size());
@@ -104,7 +107,7 @@ int FixEggHistory::maxsize_restart() { return 2 + kPerSpring * most(atom->nlocal
 double FixEggHistory::memory_usage()
 {
     return static_cast<double>(atom->nmax) * 2 * sizeof(int) + static_cast<double>(store_.capacity()) * sizeof(Spring) +
-           static_cast<double>(added_.capacity()) * sizeof(Added);
+           static_cast<double>(added_.capacity()) * sizeof(Added) + static_cast<double>(owners_.capacity()) * sizeof(int);
 }
 
 void FixEggHistory::find(int i, tagint partner, double shear[2]) const
@@ -126,21 +129,51 @@ void FixEggHistory::add(int i, tagint partner, const double shear[2])
 }
 
 // The step's springs, grouped by atom (a counting sort, in the order added;
-// count_ is the cursor of the second pass).
+// count_ is the cursor of the second pass).  Where few atoms held springs
+// at the last step (a gas), only the atoms that hold them are visited:
+// last step's, their counts made 0, and this step's, listed as counted.
+// Elsewhere (a pack), or after atoms moved in the arrays (sorted,
+// exchanged, read from a restart file), every count is made 0 and every
+// atom visited: listing the owners would cost more than the plain passes.
 void FixEggHistory::commit(int nlocal)
 {
-    for (int i = 0; i < nlocal; i++) count_[i] = 0;
-    for (const Added &a : added_) count_[a.i]++;
-    for (int i = 0, at = 0; i < nlocal; i++) {
-        first_[i] = at;
-        at += count_[i];
-        count_[i] = 0;
+    if (owners_known_)
+        for (int k = 0; k < nowners_; k++) count_[owners_[k]] = 0;
+    else
+        std::fill(count_, count_ + nlocal, 0);
+    int at = 0, most = 0;
+    owners_known_ = 4 * nowners_ < nlocal;
+    if (owners_known_) {
+        if (owners_.size() < added_.size()) owners_.resize(added_.size());
+        int *const owners = owners_.data();
+        nowners_ = 0;
+        for (const Added &a : added_) {
+            owners[nowners_] = a.i;
+            nowners_ += count_[a.i]++ == 0;
+        }
+        for (int k = 0; k < nowners_; k++) {
+            const int i = owners[k];
+            first_[i] = at;
+            at += count_[i];
+            most = std::max(most, count_[i]);
+            count_[i] = 0;
+        }
+    } else {
+        for (const Added &a : added_) count_[a.i]++;
+        nowners_ = 0;
+        for (int i = 0; i < nlocal; i++) {
+            first_[i] = at;
+            at += count_[i];
+            most = std::max(most, count_[i]);
+            nowners_ += count_[i] > 0;
+            count_[i] = 0;
+        }
     }
     store_.resize(added_.size());
     for (const Added &a : added_) store_[first_[a.i] + count_[a.i]++] = a.spring;
     // room in the exchange buffer for the atom with the most springs
     // (LIGGGHTS' convention, as its shear history does)
-    comm->maxexchange_fix = std::max(comm->maxexchange_fix, kPerSpring * most(nlocal) + 1);
+    comm->maxexchange_fix = std::max(comm->maxexchange_fix, kPerSpring * most + 1);
 }
 
 int FixEggHistory::most(int nlocal) const
