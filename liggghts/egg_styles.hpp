@@ -125,6 +125,14 @@ private:
     };
     std::vector<Entry> entry_;   // by candidate, then by candidate pair
     std::vector<double> gaps_;   // by candidate pair
+    // the tangential springs by neighbour-list entry too (the history's store
+    // is by atom and partner ID, for the atoms' migration and restarts): an
+    // entry's spring counts where spring_made_ is the last step's number;
+    // after the list is rebuilt they are read from the store, once
+    std::vector<double> spring_;         // 2 by neighbour-list entry
+    std::vector<long long> spring_made_;  // the step (of steps_) that made it
+    long long steps_ = 0;                // steps of the runs so far
+    bool springs_from_store_ = true;
     int neighbours_ = 0, skipped_ = 0;
     int ncontacts_ = 0;
     int contact_count_ = 0;
@@ -157,14 +165,21 @@ PairEgg *find_pair_egg(LAMMPS_NS::LAMMPS *lmp, const char *caller);
 // the partner's atom ID, so that they migrate with the atom between ranks.
 // Both atoms of a pair hold the same spring (the pair is computed with the
 // lower ID first), so no sign flips and no reverse communication are needed.
-// An atom holds as many springs as it has contacts: its own run of a flat
-// store (first_, count_), rebuilt each step from that step's contacts, and
-// appended to by atoms that arrive from another rank.
+// Each step's springs are added as its contacts are made (pair_style egg
+// keeps them by neighbour-list entry too, and reads them from here only
+// after the list is rebuilt); they are grouped by atom when first asked
+// for (find, exchange, restart, sorting): an atom's own run of a flat store
+// (first_, count_), appended to by atoms that arrive from another rank.
 class FixEggHistory : public LAMMPS_NS::Fix {
 public:
     FixEggHistory(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
     ~FixEggHistory() override;
-    int setmask() override { return 0; }
+    int setmask() override;
+    // grouped before atoms migrate (the exchange buffer's room for the atom
+    // with the most springs is set then) and after a run
+    void setup_pre_exchange() override { group(); }
+    void pre_exchange() override { group(); }
+    void post_run() override { group(); }
     void grow_arrays(int nmax) override;
     void copy_arrays(int i, int j, int delflag) override;
     void set_arrays(int i) override;
@@ -180,11 +195,15 @@ public:
     // the spring of owned atom i with the atom of ID partner (0, 0 if none)
     void find(int i, tagint partner, double shear[2]) const;
     // a step's new springs: begin, add every touching pair's, commit
-    void begin(int nlocal);
-    void add(int i, tagint partner, const double shear[2]);
+    void begin() { adding_.clear(); }
+    void add(int i, tagint partner, const double shear[2]) { adding_.push_back({i, {partner, {shear[0], shear[1]}}}); }
     void commit(int nlocal);
     // the springs owned atom i holds
-    int count(int i) const { return count_[i]; }
+    int count(int i) const
+    {
+        group();
+        return count_[i];
+    }
 
 private:
     struct Spring {
@@ -195,13 +214,18 @@ private:
         int i;
         Spring spring;
     };
-    int *count_ = nullptr;  // springs of each atom
-    int *first_ = nullptr;  // where its run starts in store_
-    std::vector<Spring> store_;
-    std::vector<Added> added_;  // this step's, in the order of the contacts
-    std::vector<int> owners_;    // the atoms holding springs, the first nowners_, as the last commit left them
-    int nowners_ = 0;            // how many atoms hold springs
-    bool owners_known_ = false;  // owners_ lists them (false once atoms moved in the arrays since)
+    std::vector<Added> adding_;  // this step's, in the order of the contacts
+    std::vector<Added> added_;   // the last step's
+    int added_nlocal_ = 0;       // its owned atoms
+    // added_ grouped by atom, when asked for: a cache of it (mutable)
+    mutable bool grouped_ = true;  // count_, first_ and store_ hold added_'s springs
+    int *count_ = nullptr;         // springs of each atom
+    int *first_ = nullptr;         // where its run starts in store_
+    mutable std::vector<Spring> store_;
+    mutable std::vector<int> owners_;    // the atoms holding springs, the first nowners_, as the last grouping left them
+    mutable int nowners_ = 0;            // how many atoms hold springs
+    mutable bool owners_known_ = false;  // owners_ lists them (false once atoms moved in the arrays since)
+    void group() const;
     int most(int nlocal) const;  // the springs of this rank's atom with the most
 };
 

@@ -32,6 +32,8 @@ FixEggHistory::FixEggHistory(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg,
     for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
 
+int FixEggHistory::setmask() { return LAMMPS_NS::FixConst::PRE_EXCHANGE; }
+
 FixEggHistory::~FixEggHistory()
 {
     atom->delete_callback(id, 0);
@@ -42,6 +44,7 @@ FixEggHistory::~FixEggHistory()
 
 void FixEggHistory::grow_arrays(int nmax)
 {
+    group();
     memory->grow(count_, nmax, "egg/history:count");
     memory->grow(first_, nmax, "egg/history:first");
     owners_known_ = false;  // (atoms are being added)
@@ -50,6 +53,7 @@ void FixEggHistory::grow_arrays(int nmax)
 // (the run stays in the store: j takes i's)
 void FixEggHistory::copy_arrays(int i, int j, int)
 {
+    group();
     count_[j] = count_[i];
     first_[j] = first_[i];
     owners_known_ = false;
@@ -57,12 +61,14 @@ void FixEggHistory::copy_arrays(int i, int j, int)
 
 void FixEggHistory::set_arrays(int i)
 {
+    group();
     count_[i] = 0;
     first_[i] = 0;
 }
 
 int FixEggHistory::pack_exchange(int i, double *buf)
 {
+    group();
     int m = 0;
     buf[m++] = count_[i];
     for (int k = first_[i]; k < first_[i] + count_[i]; k++) {
@@ -75,6 +81,7 @@ int FixEggHistory::pack_exchange(int i, double *buf)
 
 int FixEggHistory::unpack_exchange(int nlocal, double *buf)
 {
+    group();
     owners_known_ = false;
     int m = 0;
     count_[nlocal] = static_cast<int>(buf[m++]);
@@ -100,18 +107,24 @@ int FixEggHistory::pack_restart(int i, double *buf)
 
 void FixEggHistory::unpack_restart(int nlocal, int nth) { unpack_exchange(nlocal, restart_record(lmp, nlocal, nth)); }
 
-int FixEggHistory::size_restart(int i) { return 2 + kPerSpring * count_[i]; }
+int FixEggHistory::size_restart(int i) { return 2 + kPerSpring * count(i); }
 
-int FixEggHistory::maxsize_restart() { return 2 + kPerSpring * most(atom->nlocal); }
+int FixEggHistory::maxsize_restart()
+{
+    group();
+    return 2 + kPerSpring * most(atom->nlocal);
+}
 
 double FixEggHistory::memory_usage()
 {
     return static_cast<double>(atom->nmax) * 2 * sizeof(int) + static_cast<double>(store_.capacity()) * sizeof(Spring) +
-           static_cast<double>(added_.capacity()) * sizeof(Added) + static_cast<double>(owners_.capacity()) * sizeof(int);
+           static_cast<double>(added_.capacity() + adding_.capacity()) * sizeof(Added) +
+           static_cast<double>(owners_.capacity()) * sizeof(int);
 }
 
 void FixEggHistory::find(int i, tagint partner, double shear[2]) const
 {
+    group();
     shear[0] = shear[1] = 0.0;
     for (int k = first_[i]; k < first_[i] + count_[i]; k++)
         if (store_[k].partner == partner) {
@@ -121,22 +134,28 @@ void FixEggHistory::find(int i, tagint partner, double shear[2]) const
         }
 }
 
-void FixEggHistory::begin(int) { added_.clear(); }
-
-void FixEggHistory::add(int i, tagint partner, const double shear[2])
-{
-    added_.push_back({i, {partner, {shear[0], shear[1]}}});
-}
-
-// The step's springs, grouped by atom (a counting sort, in the order added;
-// count_ is the cursor of the second pass).  Where few atoms held springs
-// at the last step (a gas), only the atoms that hold them are visited:
-// last step's, their counts made 0, and this step's, listed as counted.
-// Elsewhere (a pack), or after atoms moved in the arrays (sorted,
-// exchanged, read from a restart file), every count is made 0 and every
-// atom visited: listing the owners would cost more than the plain passes.
+// The step's springs become the last step's; grouped when first asked for.
 void FixEggHistory::commit(int nlocal)
 {
+    added_.swap(adding_);
+    added_nlocal_ = nlocal;
+    grouped_ = false;
+}
+
+// The last step's springs grouped by atom (a counting sort, in the order
+// added; count_ is the cursor of the second pass).  Where few atoms held
+// springs at the last grouping (a gas), only the atoms that hold them are
+// visited: the last grouping's, their counts made 0, and this one's, listed
+// as counted.  Elsewhere (a pack), or after atoms moved in the arrays
+// (sorted, exchanged, read from a restart file), every count is made 0 and
+// every atom visited: listing the owners would cost more than the plain
+// passes.  Atoms do not move in the arrays before this runs: every callback
+// that moves them groups first.
+void FixEggHistory::group() const
+{
+    if (grouped_) return;
+    grouped_ = true;
+    const int nlocal = added_nlocal_;
     if (owners_known_)
         for (int k = 0; k < nowners_; k++) count_[owners_[k]] = 0;
     else
@@ -185,6 +204,7 @@ int FixEggHistory::most(int nlocal) const
 
 double FixEggHistory::compute_scalar()
 {
+    group();
     double mine = most(atom->nlocal), all = 0.0;
     MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_MAX, world);
     return all;

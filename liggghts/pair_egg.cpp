@@ -291,6 +291,13 @@ void PairEgg::contacts()
     // kPathSteps-th step start afresh
     const bool fresh = neighbor->ago == 0 || update->setupflag || path_steps_ >= kPathSteps ||
                        static_cast<int>(path_.size()) != nall || static_cast<int>(expiry_.size()) != entries;
+    // a new list: its entries' springs come from the history's store
+    if (history_ && law_.tangential &&
+        (neighbor->ago == 0 || update->setupflag || static_cast<int>(spring_made_.size()) != entries)) {
+        spring_made_.assign(entries, -1);
+        spring_.resize(2 * static_cast<size_t>(entries));
+        springs_from_store_ = true;
+    }
     poses_.resize(nall);
     shape_of_.resize(nall);
     egg_pose *const poses = poses_.data();
@@ -401,7 +408,9 @@ void PairEgg::compute(int eflag, int vflag)
     const tagint *tag = atom->tag;
     const bool advance = !update->setupflag;
     const bool springs = law_.tangential && history_;
-    if (springs && advance) history_->begin(nlocal);
+    if (springs && advance) history_->begin();
+    const long long last = steps_;  // (the last step's springs were made at last)
+    if (springs && advance) steps_++;
     forces_.resize(ncontacts_);
     contact_count_ = 0;
     largest_overlap_ = 0.0;
@@ -414,9 +423,15 @@ void PairEgg::compute(int eflag, int vflag)
         const double en[2] = {-c.normal[0], -c.normal[1]};  // from j towards i
         const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
         double shear[2] = {0.0, 0.0};
+        const int e = entry_[which_[k]].e;
         if (springs) {
-            if (i < nlocal) history_->find(i, tag[j], shear);
-            else history_->find(j, tag[i], shear);
+            if (springs_from_store_) {
+                if (i < nlocal) history_->find(i, tag[j], shear);
+                else history_->find(j, tag[i], shear);
+            } else if (spring_made_[e] == last) {
+                shear[0] = spring_[2 * e];
+                shear[1] = spring_[2 * e + 1];
+            }
         }
         // (made in its slot: a copy from a temporary cost a store-forwarding stall)
         forces_[k] = contact_force(law_, en, c.point, c.overlap, bi, bj, meff, update->dt, shear, advance);
@@ -426,6 +441,9 @@ void PairEgg::compute(int eflag, int vflag)
             largest_overlap_ = std::max(largest_overlap_, c.overlap / std::min(shapes_[shape_of_[i]].b, shapes_[shape_of_[j]].b));
         }
         if (springs && advance) {
+            spring_[2 * e] = shear[0];
+            spring_[2 * e + 1] = shear[1];
+            spring_made_[e] = steps_;
             if (i < nlocal) history_->add(i, tag[j], shear);
             if (j < nlocal) history_->add(j, tag[i], shear);
         }
@@ -445,7 +463,10 @@ void PairEgg::compute(int eflag, int vflag)
             ev_tally_xyz(i, j, nlocal, 0, e, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
         }
     }
-    if (springs && advance) history_->commit(nlocal);
+    if (springs && advance) {
+        history_->commit(nlocal);
+        springs_from_store_ = false;
+    }
 }
 
 // ---- restart files: the force law, the options, the shapes ----

@@ -31,6 +31,7 @@
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 #include "instance.hpp"
 
@@ -366,7 +367,10 @@ void library(const char *contact)
 // velocity, so the geometry stays put while the large disc crosses from one
 // rank to the other (neighbour lists and migration every step), and the
 // large disc spins: every spring grows by its contact's tangential velocity
-// times dt each step, a sum the check repeats by hand.
+// times dt each step, a sum the check repeats by hand.  With kept lists the
+// lists are rebuilt only when an atom has moved half the skin (every 25
+// steps): between, the pair style keeps each spring by list entry, and at a
+// rebuild takes it from the history's store.
 constexpr int kCrowd = 44;
 constexpr int kCrowdSteps = 100;
 
@@ -379,13 +383,14 @@ std::string mass_text(double m)
     return text;
 }
 
-std::string crowd_scene()
+std::string crowd_scene(bool kept_lists)
 {
     std::string in =
         "dimension 2\nunits si\natom_style sphere\natom_modify map array\nboundary f f p\nnewton off\n"
         "communicate single vel yes\nprocessors * 1 1\n"
         "region box block 0 0.04 0 0.02 -0.001 0.001 units box\ncreate_box 2 box\n"
-        "neighbor 0.001 bin\nneigh_modify every 1 delay 0 check no\n"
+        "neighbor 0.001 bin\n" +
+        std::string(kept_lists ? "neigh_modify every 1 delay 0 check yes\n" : "neigh_modify every 1 delay 0 check no\n") +
         "create_atoms 1 single 0.019 0.01 0 units box\n";
     char line[128];
     const double ring = 0.005 + 0.00035 - 0.00002;
@@ -405,7 +410,7 @@ std::string crowd_scene()
 
 // The forces and torques of the run against the force law applied by hand
 // to the library's contacts, each spring advanced kCrowdSteps times.
-void crowd_check(Instance &in, const char *label)
+void crowd_check(Instance &in, bool kept, const char *label)
 {
     LAMMPS *lmp = in.lmp;
     egg_host::PairEgg *pair = egg_host::find_pair_egg(lmp, "host_check");
@@ -462,6 +467,9 @@ void crowd_check(Instance &in, const char *label)
                   "crowd, %s (%d rank%s): the large disc touches %d small ones and holds %d springs (%zu atoms)",
                   label, nprocs, nprocs == 1 ? "" : "s", contacts, held, st.atoms.size());
     check(held == kCrowd && contacts == kCrowd && st.atoms.size() == kCrowd + 1u, what);
+    const long long builds = lmp->neighbor->ncalls;
+    std::snprintf(what, sizeof what, "crowd, %s: %lld neighbour list builds over %d steps", label, builds, kCrowdSteps);
+    check(kept ? builds >= 3 && builds <= kCrowdSteps / 10 : builds >= kCrowdSteps, what);
     std::snprintf(what, sizeof what,
                   "crowd, %s: forces equal the force law with the springs summed by hand to %.2e of the largest, "
                   "torques to %.2e (allowed 1e-9: the geometry moves by rounding)",
@@ -475,15 +483,19 @@ void crowd()
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
     MPI_Comm solo = rank0_alone();
-    {
-        Instance all(MPI_COMM_WORLD);
-        all.run(crowd_scene());
-        crowd_check(all, nprocs == 1 ? "one rank" : "the large disc crossing between the ranks");
-    }
-    if (me == 0 && nprocs > 1) {
-        Instance one(solo);
-        one.run(crowd_scene());
-        crowd_check(one, "one rank");
+    for (const bool kept : {false, true}) {
+        {
+            Instance all(MPI_COMM_WORLD);
+            all.run(crowd_scene(kept));
+            crowd_check(all, kept, nprocs == 1 ? (kept ? "one rank, kept lists" : "one rank")
+                                         : (kept ? "the large disc crossing between the ranks, kept lists"
+                                                 : "the large disc crossing between the ranks"));
+        }
+        if (me == 0 && nprocs > 1) {
+            Instance one(solo);
+            one.run(crowd_scene(kept));
+            crowd_check(one, kept, kept ? "one rank, kept lists" : "one rank");
+        }
     }
     if (solo != MPI_COMM_NULL) MPI_Comm_free(&solo);
 }
