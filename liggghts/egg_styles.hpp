@@ -194,10 +194,23 @@ public:
 
     // the spring of owned atom i with the atom of ID partner (0, 0 if none)
     void find(int i, tagint partner, double shear[2]) const;
-    // a step's new springs: begin, add every touching pair's, commit
-    void begin() { adding_.clear(); }
-    void add(int i, tagint partner, const double shear[2]) { adding_.push_back({i, {partner, {shear[0], shear[1]}}}); }
-    void commit(int nlocal);
+    // a step's new springs: room for n from begin, every touching pair's
+    // written there (by the caller's own count: a member's would chain the
+    // writes through memory), then commit with the count
+    struct Spring {
+        tagint partner;
+        double shear[2];
+    };
+    struct Added {
+        int i;  // the owned atom that holds it
+        Spring spring;
+    };
+    Added *begin(int n)
+    {
+        if (static_cast<int>(adding_.size()) < n) adding_.resize(n);
+        return adding_.data();
+    }
+    void commit(int nlocal, int count);
     // the springs owned atom i holds
     int count(int i) const
     {
@@ -206,16 +219,9 @@ public:
     }
 
 private:
-    struct Spring {
-        tagint partner;
-        double shear[2];
-    };
-    struct Added {
-        int i;
-        Spring spring;
-    };
     std::vector<Added> adding_;  // this step's, in the order of the contacts
-    std::vector<Added> added_;   // the last step's
+    std::vector<Added> added_;   // the last step's, the first nadded_
+    int nadded_ = 0;
     int added_nlocal_ = 0;       // its owned atoms
     // added_ grouped by atom, when asked for: a cache of it (mutable)
     mutable bool grouped_ = true;  // count_, first_ and store_ hold added_'s springs

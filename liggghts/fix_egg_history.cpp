@@ -135,9 +135,10 @@ void FixEggHistory::find(int i, tagint partner, double shear[2]) const
 }
 
 // The step's springs become the last step's; grouped when first asked for.
-void FixEggHistory::commit(int nlocal)
+void FixEggHistory::commit(int nlocal, int count)
 {
     added_.swap(adding_);
+    nadded_ = count;
     added_nlocal_ = nlocal;
     grouped_ = false;
 }
@@ -156,6 +157,7 @@ void FixEggHistory::group() const
     if (grouped_) return;
     grouped_ = true;
     const int nlocal = added_nlocal_;
+    const Added *const added = added_.data(), *const end = added + nadded_;
     if (owners_known_)
         for (int k = 0; k < nowners_; k++) count_[owners_[k]] = 0;
     else
@@ -163,12 +165,12 @@ void FixEggHistory::group() const
     int at = 0, most = 0;
     owners_known_ = 4 * nowners_ < nlocal;
     if (owners_known_) {
-        if (owners_.size() < added_.size()) owners_.resize(added_.size());
+        if (static_cast<int>(owners_.size()) < nadded_) owners_.resize(nadded_);
         int *const owners = owners_.data();
         nowners_ = 0;
-        for (const Added &a : added_) {
-            owners[nowners_] = a.i;
-            nowners_ += count_[a.i]++ == 0;
+        for (const Added *a = added; a < end; a++) {
+            owners[nowners_] = a->i;
+            nowners_ += count_[a->i]++ == 0;
         }
         for (int k = 0; k < nowners_; k++) {
             const int i = owners[k];
@@ -178,7 +180,7 @@ void FixEggHistory::group() const
             count_[i] = 0;
         }
     } else {
-        for (const Added &a : added_) count_[a.i]++;
+        for (const Added *a = added; a < end; a++) count_[a->i]++;
         nowners_ = 0;
         for (int i = 0; i < nlocal; i++) {
             first_[i] = at;
@@ -188,8 +190,8 @@ void FixEggHistory::group() const
             count_[i] = 0;
         }
     }
-    store_.resize(added_.size());
-    for (const Added &a : added_) store_[first_[a.i] + count_[a.i]++] = a.spring;
+    store_.resize(nadded_);
+    for (const Added *a = added; a < end; a++) store_[first_[a->i] + count_[a->i]++] = a->spring;
     // room in the exchange buffer for the atom with the most springs
     // (LIGGGHTS' convention, as its shear history does)
     comm->maxexchange_fix = std::max(comm->maxexchange_fix, kPerSpring * most + 1);

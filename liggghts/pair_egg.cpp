@@ -408,7 +408,8 @@ void PairEgg::compute(int eflag, int vflag)
     const tagint *tag = atom->tag;
     const bool advance = !update->setupflag;
     const bool springs = law_.tangential && history_;
-    if (springs && advance) history_->begin();
+    FixEggHistory::Added *const added = springs && advance ? history_->begin(2 * ncontacts_) : nullptr;
+    int nadded = 0;
     const long long last = steps_;  // (the last step's springs were made at last)
     if (springs && advance) steps_++;
     forces_.resize(ncontacts_);
@@ -444,8 +445,8 @@ void PairEgg::compute(int eflag, int vflag)
             spring_[2 * e] = shear[0];
             spring_[2 * e + 1] = shear[1];
             spring_made_[e] = steps_;
-            if (i < nlocal) history_->add(i, tag[j], shear);
-            if (j < nlocal) history_->add(j, tag[i], shear);
+            if (i < nlocal) added[nadded++] = {i, {tag[j], {shear[0], shear[1]}}};
+            if (j < nlocal) added[nadded++] = {j, {tag[i], {shear[0], shear[1]}}};
         }
         if (i < nlocal) {
             f[i][0] += pf.f[0];
@@ -459,12 +460,12 @@ void PairEgg::compute(int eflag, int vflag)
         }
         if (evflag) {
             // the springs' energy as the pair's (compute pe)
-            const double e = eflag_either ? spring_energy(law_, c.overlap, shear) : 0.0;
-            ev_tally_xyz(i, j, nlocal, 0, e, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
+            const double energy = eflag_either ? spring_energy(law_, c.overlap, shear) : 0.0;
+            ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
         }
     }
     if (springs && advance) {
-        history_->commit(nlocal);
+        history_->commit(nlocal, nadded);
         springs_from_store_ = false;
     }
 }
