@@ -60,9 +60,13 @@ target_include_directories(eggcontact_objects PUBLIC
 # -Wno-psabi (GCC): the lock-step lanes (src/lanes.hpp) are 32-byte vectors
 # passed between inlined functions inside the library; GCC's note that their
 # ABI changed in GCC 4.6 concerns no interface of ours.
+# -fno-tree-slp-vectorize (GCC): its SLP vectoriser can pair scalar
+# products into a fused multiply-add (vfmaddsub) in the x86-64-v3 clone
+# despite -ffp-contract=off; the lanes are explicit vectors and need it not
+# (the instruction counts are the same or lower without it).
 set(EGG_PRIVATE_FLAGS -fno-exceptions -fno-rtti -fno-math-errno -ffp-contract=off -Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  list(APPEND EGG_PRIVATE_FLAGS -Wno-psabi)
+  list(APPEND EGG_PRIVATE_FLAGS -Wno-psabi -fno-tree-slp-vectorize)
 endif()
 target_compile_options(eggcontact_objects PRIVATE $<$<COMPILE_LANGUAGE:CXX>:${EGG_PRIVATE_FLAGS}>
   # debug information changes no code; abidw/abidiff read the types from it

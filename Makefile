@@ -56,9 +56,11 @@ GSL_LIBS := $(shell pkg-config --libs gsl 2>/dev/null || echo -lgsl -lgslcblas -
 EGG_CXXFLAGS := -std=c++17 -fPIC -fvisibility=hidden -fvisibility-inlines-hidden -fno-exceptions -fno-rtti -ffp-contract=off \
                 -fno-math-errno -Wall -Wextra -Iinclude $(GSL_CFLAGS)
 # GCC notes that 32-byte vector arguments (the lock-step lanes, src/lanes.hpp,
-# inlined inside the library) changed ABI in GCC 4.6: no interface of ours
+# inlined inside the library) changed ABI in GCC 4.6: no interface of ours.
+# GCC's SLP vectoriser can pair scalar products into a fused multiply-add in
+# the x86-64-v3 clone despite -ffp-contract=off (CMakeLists.txt): off.
 ifneq ($(shell $(CXX) --version 2>/dev/null | grep -c -i clang),1)
-EGG_CXXFLAGS += -Wno-psabi
+EGG_CXXFLAGS += -Wno-psabi -fno-tree-slp-vectorize
 endif
 
 # OpenMP: threads in egg_batch_contacts (make OPENMP= builds without)
