@@ -186,22 +186,27 @@ inline bool proves_apart(const JointPoint &j, const egg_shape &s1, const egg_sha
 inline bool joint_step(const JointPoint &j, bool downhill, double &dphi, double &dt1, double &dt2, bool &newton,
                        double &longest) {
     // n' . P1'(t1) = n'_1 . p'(t1), the same in egg 1's frame; n' . P2'(t2) = M2
+    // (each division once, as a reciprocal: the divider is what the lanes
+    // wait on; the lanes make the same operations, for the same bits)
     const double B1 = j.M1, B2 = -j.M2;
     if (!(j.H1 < 0.0) || !(j.H2 > 0.0)) return false;  // not at the supports' maxima
-    const double S2 = -j.depth - B1 * j.M1 / j.H1 - B2 * j.M2 / j.H2;
+    const double iH1 = 1.0 / j.H1, iH2 = 1.0 / j.H2;
+    const double S2 = -j.depth - B1 * j.M1 * iH1 - B2 * j.M2 * iH2;
     newton = S2 > 0.0;
     if (!newton && !downhill) return false;
-    const double descent = -j.G3 + B1 * j.G1 / j.H1 + B2 * j.G2 / j.H2;  // -ds/dphi, the supports kept
+    const double descent = -j.G3 + B1 * j.G1 * iH1 + B2 * j.G2 * iH2;  // -ds/dphi, the supports kept
     dphi = newton ? descent / S2 : std::copysign(0.2, descent);
-    dt1 = (-j.G1 - j.M1 * dphi) / j.H1;
-    dt2 = (-j.G2 - j.M2 * dphi) / j.H2;
-    // a long step is shortened, all three alike (a trust region)
-    longest = max2(std::fabs(dphi) / 0.2, max2(std::fabs(dt1), std::fabs(dt2)) / 0.4);
+    dt1 = (-j.G1 - j.M1 * dphi) * iH1;
+    dt2 = (-j.G2 - j.M2 * dphi) * iH2;
+    // a long step is shortened, all three alike (a trust region: 0.2 in
+    // phi, 0.4 in t1 and t2)
+    longest = max2(std::fabs(dphi) * 5.0, max2(std::fabs(dt1), std::fabs(dt2)) * 2.5);
     if (!(longest < 1e3)) return false;
     if (longest > 1.0) {
-        dphi /= longest;
-        dt1 /= longest;
-        dt2 /= longest;
+        const double shorter = 1.0 / longest;
+        dphi *= shorter;
+        dt1 *= shorter;
+        dt2 *= shorter;
     }
     return true;
 }
@@ -1070,17 +1075,19 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vd slack = b.slack, room = b.room;
             const Vm apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)), slack < -depth * room);
             const Vd B1 = M1, B2 = -M2;
-            const Vd S2 = -depth - B1 * M1 / H1 - B2 * M2 / H2;
+            const Vd iH1 = 1.0 / H1, iH2 = 1.0 / H2;
+            const Vd S2 = -depth - B1 * M1 * iH1 - B2 * M2 * iH2;
             const Vm newton = S2 > 0.0;  // (else the longest step downhill: joint_mtd's downhill)
-            const Vd descent = -G3 + B1 * G1 / H1 + B2 * G2 / H2;
+            const Vd descent = -G3 + B1 * G1 * iH1 + B2 * G2 * iH2;
             Vd dphi = select(newton, descent / S2, copysign_of(splat(0.2), descent));
-            Vd dt1 = (-G1 - M1 * dphi) / H1, dt2 = (-G2 - M2 * dphi) / H2;
-            const Vd longest = max2(abs_of(dphi) / 0.2, max2(abs_of(dt1), abs_of(dt2)) / 0.4);
+            Vd dt1 = (-G1 - M1 * dphi) * iH1, dt2 = (-G2 - M2 * dphi) * iH2;
+            const Vd longest = max2(abs_of(dphi) * 5.0, max2(abs_of(dt1), abs_of(dt2)) * 2.5);
             const Vm model = all_of(all_of(H1 < 0.0, H2 > 0.0), longest < 1e3);
             const Vm shorten = longest > 1.0;
-            dphi = select(shorten, dphi / longest, dphi);
-            dt1 = select(shorten, dt1 / longest, dt1);
-            dt2 = select(shorten, dt2 / longest, dt2);
+            const Vd shorter = 1.0 / longest;
+            dphi = select(shorten, dphi * shorter, dphi);
+            dt1 = select(shorten, dt1 * shorter, dt1);
+            dt2 = select(shorten, dt2 * shorter, dt2);
             Vd ncn = nc, nsn = ns, c1n = L.c1[v], sn1n = L.sn1[v], c2n = L.c2[v], sn2n = L.sn2[v];
             rotate(&ncn, &nsn, dphi);
             rotate(&c1n, &sn1n, dt1);
