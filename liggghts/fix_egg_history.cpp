@@ -109,10 +109,16 @@ void FixEggHistory::unpack_restart(int nlocal, int nth) { unpack_exchange(nlocal
 
 int FixEggHistory::size_restart(int i) { return 2 + kPerSpring * count(i); }
 
+// The record size of every rank's atoms: LAMMPS writes rank 0's answer
+// into the file as the room each atom's record gets when it is read (a
+// rank's own most springs truncated the records of an atom elsewhere with
+// more: host_restart_2 found it).
 int FixEggHistory::maxsize_restart()
 {
     group();
-    return 2 + kPerSpring * most(atom->nlocal);
+    int mine = most(atom->nlocal), all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MAX, world);
+    return 2 + kPerSpring * all;
 }
 
 double FixEggHistory::memory_usage()
