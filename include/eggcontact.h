@@ -284,9 +284,10 @@ EGG_API int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes,
    which, count and status are egg_batch_contacts' to the bit, only
    stats.iterations (a pair its hint settles spends none) and the gaps
    differ.  A hint is written for a pair proved apart.
-   warm 1: also a touching pair's answer is written as its hint, and a pair
-   its hint does not settle starts its depth search there instead of at
-   the line of the centres.  The depth is the same global minimum (where
+   warm 1: also a touching pair's answer is written as its hint (its
+   direction 1.5 long, so that the next call skips the bound for it), and
+   a pair its hint does not settle starts its depth search there instead
+   of at the line of the centres.  The depth is the same global minimum (where
    the first descent's answer counts, it is proved the only valley:
    docs/definitions.md), found to the same tolerance, but not to the bit: a
    touching pair's contact may differ from egg_batch_contacts' in its last

@@ -880,7 +880,10 @@ double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, d
 }
 
 // A pair's state as its hint: the direction (egg 2's frame) turned into
-// the world's, the points' (cos t, sin t) as they are.
+// the world's, of length kApartHint for a separating one and kTouchingHint
+// for a touching pair's normal (the next call then goes straight to the
+// search: the bound would not prove), the points' (cos t, sin t) as they are.
+constexpr double kApartHint = 1.0, kTouchingHint = 1.5;
 inline void write_hint(const PairFrame &f, double nc, double ns, double c1, double sn1, double c2, double sn2,
                        double *h) {
     h[0] = f.c2 * nc - f.sn2 * ns;
@@ -891,11 +894,12 @@ inline void write_hint(const PairFrame &f, double nc, double ns, double c1, doub
     h[5] = sn2;
 }
 
-// A hint's (x, y) made unit, false unless it is nearly so already (a hint
-// is a caller's guess: whatever it holds, only boundary points and a unit
-// direction enter the bound).
-inline bool hint_unit(const double *h, double *x, double *y) {
+// A hint's (x, y) made unit, false unless its length is from 0.5 to 2 (a
+// hint is a caller's guess: whatever it holds, only boundary points and a
+// unit direction enter the bound); *r2: its length squared.
+inline bool hint_unit(const double *h, double *x, double *y, double *r2_out = nullptr) {
     const double r2 = h[0] * h[0] + h[1] * h[1];
+    if (r2_out) *r2_out = r2;
     if (!(r2 > 0.25 && r2 < 4.0)) return false;
     const double r = 1.0 / std::sqrt(r2);
     *x = h[0] * r;
@@ -904,11 +908,14 @@ inline bool hint_unit(const double *h, double *x, double *y) {
 }
 
 // A hint as a start of the first descent (egg 2's frame); false where it
-// holds none.
-bool hint_start(const PairFrame &f, const double *h, CentreLine *st) {
-    double nx, ny;
-    if (!hint_unit(h, &nx, &ny) || !hint_unit(h + 2, &st->c1, &st->sn1) || !hint_unit(h + 4, &st->c2, &st->sn2))
+// holds none.  *touching: it is a touching pair's (its direction longer
+// than the mean of kApartHint and kTouchingHint).
+bool hint_start(const PairFrame &f, const double *h, CentreLine *st, bool *touching) {
+    double nx, ny, r2;
+    if (!hint_unit(h, &nx, &ny, &r2) || !hint_unit(h + 2, &st->c1, &st->sn1) || !hint_unit(h + 4, &st->c2, &st->sn2))
         return false;
+    constexpr double kBetween = 0.5 * (kApartHint + kTouchingHint);
+    *touching = r2 > kBetween * kBetween;
     st->nc = f.c2 * nx + f.sn2 * ny;
     st->ns = f.c2 * ny - f.sn2 * nx;
     return true;
@@ -933,7 +940,7 @@ double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, co
         rotate(&nc, &ns, dphi);
         rotate(&c1, &sn1, dt1);
         rotate(&c2, &sn2, dt2);
-        write_hint(f, nc, ns, c1, sn1, c2, sn2, h);
+        write_hint(f, nc, ns, c1, sn1, c2, sn2, h);  // (kApartHint: 1)
     }
     return g;
 }
@@ -1195,10 +1202,12 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
     PairFrame frames[kDepthLanes];
     int which[kDepthLanes], n = 0;
     // lane l's direction and points as its pair's hint
-    auto lane_hint = [&](int l) {
+    auto lane_hint = [&](int l, double length) {
+        double *const h = hints + EGG_HINT_DOUBLES * which[l];
         write_hint(frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l), DepthLanes::at(L.c1, l),
-                   DepthLanes::at(L.sn1, l), DepthLanes::at(L.c2, l), DepthLanes::at(L.sn2, l),
-                   hints + EGG_HINT_DOUBLES * which[l]);
+                   DepthLanes::at(L.sn1, l), DepthLanes::at(L.c2, l), DepthLanes::at(L.sn2, l), h);
+        h[0] *= length;
+        h[1] *= length;
     };
     // the lanes' results, as penetration_impl writes them
     auto flush = [&]() {
@@ -1220,12 +1229,12 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
                 if constexpr (kGaps) {
                     const double room = DepthLanes::at(L.room, l);
                     if (room > 0.0) gap[which[l] - begin] = proved_gap(-depth - DepthLanes::at(L.slack, l) / room, s1, s2);
-                    if (hints && gap[which[l] - begin] > 0.0) lane_hint(l);  // (the next call's guess)
+                    if (hints && gap[which[l] - begin] > 0.0) lane_hint(l, kApartHint);  // (the next call's guess)
                 }
                 continue;
             }
             if constexpr (kGaps)
-                if (hints && warm) lane_hint(l);  // (the next call's start)
+                if (hints && warm) lane_hint(l, kTouchingHint);  // (the next call's start)
             c.touching = 1;
             c.overlap = depth;
             write_points(s2, sc.poses[p.j], frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l),
@@ -1250,8 +1259,9 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             // first descent's start
             double *const h = hints ? hints + EGG_HINT_DOUBLES * k : nullptr;
             if (h && (h[0] != 0.0 || h[1] != 0.0)) {
-                hinted = !apart && hint_start(f, h, &st);
-                const double g = hinted ? hint_gap(s1, s2, f, st, h) : 0.0;
+                bool touching = false;
+                hinted = !apart && hint_start(f, h, &st, &touching);
+                const double g = hinted && !touching ? hint_gap(s1, s2, f, st, h) : 0.0;
                 if (g > 0.0) {
                     gap[k - begin] = g;
                     continue;

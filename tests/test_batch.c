@@ -503,7 +503,8 @@ static void hinted_free(hinted_scene *h) {
    with the hints the last one wrote: egg_batch_contacts' contacts to the
    bit, gaps that hold (check_gaps), and fewer iterations.  Then hints of
    any value, the last ones turned and stretched (lengths 0.6 to 1.6: many
-   still prove a gap, which must hold) and garbage (NaN, Inf, huge, tiny),
+   up to 1.25 still prove a gap, which must hold; longer ones are a
+   touching pair's, searched) and garbage (NaN, Inf, huge, tiny),
    give the same; the GP levels and the GSL solver make every hint none
    (its direction zero). */
 static void test_batch_hints(void **state) {
@@ -542,13 +543,45 @@ static void test_batch_hints(void **state) {
 /* Warm: a crowded scene moving for some steps, each call with the hints
    the last wrote (touching pairs' among them): the same touching pairs as
    the cold batch, contacts within WARM_DIGITS, gaps that hold, and the
-   touching pairs' searches cheaper. */
+   touching pairs' searches cheaper.  Then one more call: each touching
+   pair's hint has its direction 1.5 long (the next call sends it straight
+   to its descent) or is none (a pair its first descent did not settle,
+   searched one at a time), each other pair's is none or 1 long. */
 static void test_batch_warm(void **state) {
     hinted_scene h;
+    int k, count = 0, touching = 0, apart = 0;
+    int *which;
+    char *touches;
+    egg_contact *c;
+    double *gaps;
     (void)state;
     hinted_make(&h, 611, 0.75);
     /* each egg moves by up to 0.5% of its rbound a step */
     hinted_steps(&h, 6, 0.005, 1, 0.8, "warm (the first descent's touching pairs' iterations)");
+    which = (int *)malloc((size_t)h.np * sizeof(int));
+    touches = (char *)calloc((size_t)h.np, 1);
+    c = (egg_contact *)malloc((size_t)h.np * sizeof(egg_contact));
+    gaps = (double *)malloc((size_t)h.np * sizeof(double));
+    assert_int_equal(egg_batch_contacts_hinted(h.sc.n, h.sc.shapes, h.sc.nshapes, h.sc.shape_of, h.sc.poses, h.p, h.np,
+                                               EGG_LEVEL_DEPTH, NULL, 1, which, c, h.np, &count, NULL, gaps, h.hints, 1),
+                     EGG_OK);
+    for (k = 0; k < count; ++k) touches[which[k]] = 1;
+    for (k = 0; k < h.np; ++k) {
+        const double length = hypot(h.hints[EGG_HINT_DOUBLES * k], h.hints[EGG_HINT_DOUBLES * k + 1]);
+        if (touches[k]) {
+            assert_true(length == 0.0 || fabs(length - 1.5) < 1e-12);
+            touching += length > 0.0;
+        } else {
+            assert_true(length == 0.0 || fabs(length - 1.0) < 1e-12);
+            apart += length > 0.0;
+        }
+    }
+    print_message("warm hints: %d of %d touching pairs' 1.5 long, %d apart pairs' 1 long\n", touching, count, apart);
+    assert_true(touching > count / 2 && apart > 40);
+    free(gaps);
+    free(c);
+    free(touches);
+    free(which);
     hinted_free(&h);
 }
 
