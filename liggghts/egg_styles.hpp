@@ -109,7 +109,8 @@ private:
     std::vector<PairForce> forces_;
     // Gaps (docs/definitions.md, "Gaps"): path_[i] bounds how far any point
     // of egg i has moved since the gaps were last dropped (the sum of its
-    // steps' |dc| + rbound |dtheta|), and expiry_[e], per neighbour-list
+    // steps' |dc| + rbound |dtheta|, |dc| bounded above by the octagon
+    // norm), and expiry_[e], per neighbour-list
     // entry, is the gap egg_batch_contacts_gaps proved plus the two eggs'
     // paths then: while path_i + path_j stays below it, the pair has moved
     // less than its gap and is still apart (0: no gap, never skipped).

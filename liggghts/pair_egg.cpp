@@ -269,6 +269,7 @@ namespace {
 // rounding is the library's margin, docs/definitions.md, "Gaps").
 constexpr int kPathSteps = 1024;
 constexpr double kPathUp = 1.0 + 1e-12;
+constexpr double kOctagon = 0.41421357;  // (above sqrt 2 - 1 = 0.414213562...)
 }  // namespace
 
 // The touching pairs of this rank's neighbour list: every pair is handed to
@@ -317,7 +318,11 @@ void PairEgg::contacts()
         const double px = xs[3 * i], py = xs[3 * i + 1], t = th[i];
         if (paths) {
             const double dx = px - poses[i].x, dy = py - poses[i].y;
-            path[i] += std::sqrt(dx * dx + dy * dy) + shapes_[shape_of[i]].rbound * std::fabs(t - poses[i].theta);
+            // |dc| bounded without a square root: max + (sqrt 2 - 1) min of
+            // |dx|, |dy| is at least it and at most 8.2% above
+            const double ax = std::fabs(dx), ay = std::fabs(dy);
+            path[i] += std::max(ax, ay) + kOctagon * std::min(ax, ay) +
+                       shapes_[shape_of[i]].rbound * std::fabs(t - poses[i].theta);
         }
         poses[i].x = px;
         poses[i].y = py;
