@@ -186,7 +186,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
                                                                  gw, gc, 2, &gn, NULL, &gap)
                                        : egg_batch_contacts_hinted(2, shapes, 2, shape_of, poses, pairs, 1, level, o,
                                                                    1, gw, gc, 2, &gn, NULL, &gap, hints, warm);
-                if (gst != bst) abort();
+                /* (warm is another search: where one of the two reports a sub-search that did
+                   not converge, EGG_ENOCONV, the other may have proved its answer, EGG_OK; the
+                   answers are compared below.  E.g. a K = 0.9999 egg on an ellipse: the whole
+                   search 3268 evaluations and EGG_ENOCONV, from the answer's hint 6 and EGG_OK,
+                   the depths 6e-16 apart) */
+                if (gst != bst && !(warm && (gst == EGG_OK || gst == EGG_ENOCONV) &&
+                                    (bst == EGG_OK || bst == EGG_ENOCONV)))
+                    abort();
                 if (warm && bst != EGG_EINVAL && o == NULL && level == EGG_LEVEL_DEPTH) {
                     const double bmin = fmin(s1.b, s2.b);
                     if (gn != nc && (gn == 1 ? gc[0].overlap : bc[0].overlap) > 1e-9 * bmin) abort();

@@ -292,6 +292,9 @@ EGG_API int egg_batch_contacts_gaps(int n, const egg_shape *shapes, int nshapes,
    docs/definitions.md), found to the same tolerance, but not to the bit: a
    touching pair's contact may differ from egg_batch_contacts' in its last
    digits, and a pair touching by less than that may be found either way.
+   Its status may be EGG_OK where egg_batch_contacts' is EGG_ENOCONV (a
+   part of the whole search that did not converge, the answer the same)
+   or the reverse.
    In a settled pack, whose contacts change little from step to step, this
    is the cheaper search.
    Used at EGG_LEVEL_DEPTH with the Newton solver; otherwise every hint is

@@ -894,6 +894,25 @@ inline void write_hint(const PairFrame &f, double nc, double ns, double c1, doub
     h[5] = sn2;
 }
 
+// A touching pair's contact from the whole search (penetration_impl) as
+// its hint: the normal, and each point's (cos t, sin t) on its own egg
+// (x = a cos t in the egg's frame; sin t from cos t, to the hint's
+// accuracy: none is needed).
+inline void answer_hint(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                        const PairFrame &f, const egg_contact &c, double *h) {
+    auto parameter = [](const egg_shape &S, const egg_pose &q, double cs, double sn, const double g[2], double *t) {
+        const double dx = g[0] - q.x, dy = g[1] - q.y;
+        const double x = cs * dx + sn * dy + S.xc, y = cs * dy - sn * dx;
+        const double ct = max2(-1.0, min2(1.0, x / S.a));
+        t[0] = ct;
+        t[1] = std::copysign(std::sqrt(1.0 - ct * ct), y);
+    };
+    h[0] = kTouchingHint * c.normal[0];
+    h[1] = kTouchingHint * c.normal[1];
+    parameter(s1, q1, f.c1, f.sn1, c.p1, h + 2);
+    parameter(s2, q2, f.c2, f.sn2, c.p2, h + 4);
+}
+
 // A hint's (x, y) made unit, false unless its length is from 0.5 to 2 (a
 // hint is a caller's guess: whatever it holds, only boundary points and a
 // unit direction enter the bound); *r2: its length squared.
@@ -1219,6 +1238,12 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             const double depth = DepthLanes::at(L.depth, l), state = DepthLanes::at(L.state, l);
             if (state == kGivenUp || !settles(s1, s2, depth)) {
                 one_at_a_time(which[l]);
+                // a touching pair the first descent gave up on (elongated
+                // eggs crossing) may settle from its answer next time
+                if constexpr (kGaps)
+                    if (hints && warm && state == kGivenUp && out[which[l] - begin].touching)
+                        answer_hint(s1, sc.poses[p.i], s2, sc.poses[p.j], frames[l], out[which[l] - begin],
+                                    hints + EGG_HINT_DOUBLES * which[l]);
                 continue;
             }
             egg_contact &c = out[which[l] - begin];
