@@ -290,11 +290,11 @@ void PairEgg::contacts()
     // gaps hold while the list does (atom indices stay put until it is
     // rebuilt): a new list, a run's set-up and a long-lived list's
     // kPathSteps-th step start afresh
-    const bool fresh = neighbor->ago == 0 || update->setupflag || path_steps_ >= kPathSteps ||
-                       static_cast<int>(path_.size()) != nall || static_cast<int>(expiry_.size()) != entries;
+    const bool new_list = neighbor->ago == 0 || update->setupflag;
+    const bool fresh = new_list || path_steps_ >= kPathSteps || static_cast<int>(path_.size()) != nall ||
+                       static_cast<int>(expiry_.size()) != entries;
     // a new list: its entries' springs come from the history's store
-    if (history_ && law_.tangential &&
-        (neighbor->ago == 0 || update->setupflag || static_cast<int>(spring_made_.size()) != entries)) {
+    if (history_ && law_.tangential && (new_list || static_cast<int>(spring_made_.size()) != entries)) {
         spring_made_.assign(entries, -1);
         spring_.resize(2 * static_cast<size_t>(entries));
         springs_from_store_ = true;

@@ -847,8 +847,6 @@ MtdResult circles_mtd(const egg_shape &s1, const egg_shape &s2, const Frame &T) 
     return r;
 }
 
-// The depth query, cloned as the pair query is (query.hpp), and internal
-// for the same reason: the clones' dispatcher stays out of the symbols.
 // The gap the near-miss bound proves at j (proved_gap), 0 where it proves none.
 inline double joint_gap(const JointPoint &j, const egg_shape &s1, const egg_shape &s2) {
     NearMiss<double> b;
@@ -880,14 +878,15 @@ double direction_gap(const egg_shape &s1, const egg_shape &s2, const Frame &T, d
 }
 
 // A pair's state as its hint: the direction (egg 2's frame) turned into
-// the world's, of length kApartHint for a separating one and kTouchingHint
-// for a touching pair's normal (the next call then goes straight to the
-// search: the bound would not prove), the points' (cos t, sin t) as they are.
+// the world's, of `length` kApartHint for a separating one and
+// kTouchingHint for a touching pair's normal (the next call then goes
+// straight to the search: the bound would not prove), the points'
+// (cos t, sin t) as they are.
 constexpr double kApartHint = 1.0, kTouchingHint = 1.5;
 inline void write_hint(const PairFrame &f, double nc, double ns, double c1, double sn1, double c2, double sn2,
-                       double *h) {
-    h[0] = f.c2 * nc - f.sn2 * ns;
-    h[1] = f.sn2 * nc + f.c2 * ns;
+                       double length, double *h) {
+    h[0] = (f.c2 * nc - f.sn2 * ns) * length;
+    h[1] = (f.sn2 * nc + f.c2 * ns) * length;
     h[2] = c1;
     h[3] = sn1;
     h[4] = c2;
@@ -901,11 +900,11 @@ inline void write_hint(const PairFrame &f, double nc, double ns, double c1, doub
 inline void answer_hint(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                         const PairFrame &f, const egg_contact &c, double *h) {
     auto parameter = [](const egg_shape &S, const egg_pose &q, double cs, double sn, const double g[2], double *t) {
-        const double dx = g[0] - q.x, dy = g[1] - q.y;
-        const double x = cs * dx + sn * dy + S.xc, y = cs * dy - sn * dx;
-        const double ct = max2(-1.0, min2(1.0, x / S.a));
+        double p[2];
+        to_local(S, q, cs, sn, g, p);
+        const double ct = max2(-1.0, min2(1.0, p[0] / S.a));
         t[0] = ct;
-        t[1] = std::copysign(std::sqrt(1.0 - ct * ct), y);
+        t[1] = std::copysign(std::sqrt(1.0 - ct * ct), p[1]);
     };
     h[0] = kTouchingHint * c.normal[0];
     h[1] = kTouchingHint * c.normal[1];
@@ -959,11 +958,13 @@ double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, co
         rotate(&nc, &ns, dphi);
         rotate(&c1, &sn1, dt1);
         rotate(&c2, &sn2, dt2);
-        write_hint(f, nc, ns, c1, sn1, c2, sn2, h);  // (kApartHint: 1)
+        write_hint(f, nc, ns, c1, sn1, c2, sn2, kApartHint, h);
     }
     return g;
 }
 
+// The depth query, cloned as the pair query is (query.hpp), and internal
+// for the same reason: the clones' dispatcher stays out of the symbols.
 EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
                                     const egg_pose &q2, const Settings &set, egg_contact *out, bool *circles_apart,
                                     double *gap) {
@@ -1222,11 +1223,9 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
     int which[kDepthLanes], n = 0;
     // lane l's direction and points as its pair's hint
     auto lane_hint = [&](int l, double length) {
-        double *const h = hints + EGG_HINT_DOUBLES * which[l];
         write_hint(frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l), DepthLanes::at(L.c1, l),
-                   DepthLanes::at(L.sn1, l), DepthLanes::at(L.c2, l), DepthLanes::at(L.sn2, l), h);
-        h[0] *= length;
-        h[1] *= length;
+                   DepthLanes::at(L.sn1, l), DepthLanes::at(L.c2, l), DepthLanes::at(L.sn2, l), length,
+                   hints + EGG_HINT_DOUBLES * which[l]);
     };
     // the lanes' results, as penetration_impl writes them
     auto flush = [&]() {

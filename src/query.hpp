@@ -149,6 +149,12 @@ inline void to_global(const egg_shape &s, const egg_pose &q, double c, double sn
     g[0] = q.x + c * x - sn * y;
     g[1] = q.y + sn * x + c * y;
 }
+// and back: a global point in s's local frame
+inline void to_local(const egg_shape &s, const egg_pose &q, double c, double sn, const double g[2], double p[2]) {
+    const double dx = g[0] - q.x, dy = g[1] - q.y;
+    p[0] = c * dx + sn * dy + s.xc;
+    p[1] = c * dy - sn * dx;
+}
 
 // What a pair query computes from the poses before solving.
 struct PairFrame {

@@ -484,17 +484,16 @@ void crowd()
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
     MPI_Comm solo = rank0_alone();
     for (const bool kept : {false, true}) {
+        const std::string lists = kept ? ", kept lists" : "";
         {
             Instance all(MPI_COMM_WORLD);
             all.run(crowd_scene(kept));
-            crowd_check(all, kept, nprocs == 1 ? (kept ? "one rank, kept lists" : "one rank")
-                                         : (kept ? "the large disc crossing between the ranks, kept lists"
-                                                 : "the large disc crossing between the ranks"));
+            crowd_check(all, kept, ((nprocs == 1 ? "one rank" : "the large disc crossing between the ranks") + lists).c_str());
         }
         if (me == 0 && nprocs > 1) {
             Instance one(solo);
             one.run(crowd_scene(kept));
-            crowd_check(one, kept, kept ? "one rank, kept lists" : "one rank");
+            crowd_check(one, kept, ("one rank" + lists).c_str());
         }
     }
     if (solo != MPI_COMM_NULL) MPI_Comm_free(&solo);
