@@ -106,6 +106,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     };
     int n1 = 0;
     AngleMemo angles;  // (each particle's cos and sin once per chunk)
+    ask_angles(angles, sc, pairs, begin, end);
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
         ch.out[slot] = egg_contact{};

@@ -5,6 +5,7 @@
 
 #include "eggcontact.h"
 #include "query.hpp"
+#include "sincos.hpp"
 
 namespace egg {
 
@@ -30,6 +31,18 @@ struct BatchOut {
                              // (egg_batch_contacts_hinted; needs gaps), or NULL
     bool warm;               // and a hint that does not settle its pair starts its search
 };
+
+// A chunk's angles, asked ahead (AngleMemo::ask) for each pair whose circles meet.
+inline void ask_angles(AngleMemo &angles, const Scene &sc, const egg_pair *pairs, int begin, int end) {
+    for (int k = begin; k < end; ++k) {
+        const egg_pair &p = pairs[k];
+        const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
+        if (!circles_meet(sc.shapes[sc.shape_of[p.i]], q1, sc.shapes[sc.shape_of[p.j]], q2)) continue;
+        angles.ask(p.i, q1.theta);
+        angles.ask(p.j, q2.theta);
+    }
+    angles.compute_queued();
+}
 
 int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,
                    int threads, const BatchOut &out);

@@ -1218,6 +1218,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         return;
     }
     AngleMemo angles;  // (each particle's cos and sin once per chunk)
+    ask_angles(angles, sc, pairs, begin, end);
     DepthLanes L;
     PairFrame frames[kDepthLanes];
     int which[kDepthLanes], n = 0;

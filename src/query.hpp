@@ -197,11 +197,16 @@ bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, co
 // pair_frame, each pose's cos and sin from angle1(theta, &c, &s) and
 // angle2 (sincos_angle, or the batch's memo of its values), asked only
 // when the circles meet.
+// The bounding circles meet (egg_precheck's test).
+inline bool circles_meet(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2) {
+    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
+    return !(dx * dx + dy * dy > rs * rs);
+}
+
 template <class Angle1, class Angle2>
 inline bool frame_from_angles(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                               Angle1 angle1, Angle2 angle2, PairFrame *f) {
-    const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
-    if (dx * dx + dy * dy > rs * rs) return false;  // apart (egg_precheck's test): nothing to solve
+    if (!circles_meet(s1, q1, s2, q2)) return false;  // apart: nothing to solve
     angle1(q1.theta, &f->c1, &f->sn1);
     angle2(q2.theta, &f->c2, &f->sn2);
     f->T12 = frame_between(s1, q1, f->c1, f->sn1, s2, q2, f->c2, f->sn2);

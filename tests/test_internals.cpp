@@ -12,8 +12,10 @@ extern "C" {  // (CMocka 1.1.5's header, Debian 12's, does not say it is C)
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "geometry.hpp"
+#include "sincos.hpp"
 
 extern "C" {
 #include "reference.h"
@@ -84,12 +86,53 @@ void test_curvature_ceiling(void **) {
     print_message("curvature ceiling, a/b 1e-4 to 1e4: the largest radius is at most %.6f of it\n", nearest);
 }
 
+/* A batch's chunk computes its particles' cos and sin four at a time
+   (AngleMemo::ask, src/sincos.hpp), and the single queries one at a time:
+   the same bits, in every quadrant, of either sign, at the quadrants' ends,
+   up to the reduction's end and beyond it (libm's); within 2.5e-16 of the
+   long-double values.  Particles whose memo slot another took are computed
+   on demand. */
+void test_angles(void **) {
+    const double kQuarter = 1.57079632679489661923;
+    double angles[200];
+    int n = 0;
+    for (int k = -40; k <= 40; ++k) angles[n++] = 0.3711 * k + 1e-3 * (k % 7);
+    for (int k = -12; k <= 12; ++k) angles[n++] = kQuarter * k;
+    for (int k = -12; k <= 12; ++k) angles[n++] = std::nextafter(kQuarter * k + 0.5 * kQuarter, 0.0);
+    const double far[] = {0.0, -0.0, 99999.99, -99999.99, 1e5, -1e5, 3e7, -1e300, 1e-300, 6.0e4};
+    for (double x : far) angles[n++] = x;
+    egg::AngleMemo memo;
+    for (int i = 0; i < n; ++i) memo.ask(i, angles[i]);
+    memo.ask(n - 1 + egg::AngleMemo::kSlots, 1.0);  // (its slot is taken: not queued)
+    memo.compute_queued();
+    for (int i = 0; i < n; ++i) {
+        double c, s, c1, s1;
+        memo.of(i)(angles[i], &c, &s);
+        egg::sincos_angle(angles[i], &c1, &s1);
+        if (std::memcmp(&c, &c1, sizeof c) != 0 || std::memcmp(&s, &s1, sizeof s) != 0)
+            print_message("angle %.17g: four at a time %.17g %.17g, one %.17g %.17g\n", angles[i], c, s, c1, s1);
+        assert_memory_equal(&c, &c1, sizeof c);
+        assert_memory_equal(&s, &s1, sizeof s);
+        const long double x = angles[i];
+        assert_true(std::fabs(static_cast<double>(c - std::cos(x))) <= 2.5e-16);
+        assert_true(std::fabs(static_cast<double>(s - std::sin(x))) <= 2.5e-16);
+    }
+    double c, s;
+    memo.of(n - 1 + egg::AngleMemo::kSlots)(1.0, &c, &s);  // (on demand, in the taken slot)
+    assert_true(c == std::cos(1.0) || std::fabs(c - std::cos(1.0)) <= 2.5e-16);
+    memo.of(n - 1)(angles[n - 1], &c, &s);  // (and the slot's first particle again)
+    double c1, s1;
+    egg::sincos_angle(angles[n - 1], &c1, &s1);
+    assert_memory_equal(&c, &c1, sizeof c);
+}
+
 }  // namespace
 
 int main() {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_curvature_floor),
         cmocka_unit_test(test_curvature_ceiling),
+        cmocka_unit_test(test_angles),
     };
     return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
