@@ -912,26 +912,26 @@ inline void answer_hint(const egg_shape &s1, const egg_pose &q1, const egg_shape
     parameter(s2, q2, f.c2, f.sn2, c.p2, h + 4);
 }
 
-// A hint's (x, y) made unit, false unless its length is from 0.5 to 2 (a
-// hint is a caller's guess: whatever it holds, only boundary points and a
-// unit direction enter the bound); *r2: its length squared.
-inline bool hint_unit(const double *h, double *x, double *y, double *r2_out = nullptr) {
-    const double r2 = h[0] * h[0] + h[1] * h[1];
-    if (r2_out) *r2_out = r2;
-    if (!(r2 > 0.25 && r2 < 4.0)) return false;
-    const double r = 1.0 / std::sqrt(r2);
-    *x = h[0] * r;
-    *y = h[1] * r;
-    return true;
-}
+// A hint's pair of numbers (x, y), x^2 + y^2 = r2, is used only if its
+// length is from 0.5 to 2, and then made unit (a hint is a caller's guess:
+// whatever it holds, only boundary points and a unit direction enter the
+// bound).
+inline bool unit_length(double r2) { return r2 > 0.25 && r2 < 4.0; }
 
 // A hint as a start of the first descent (egg 2's frame); false where it
 // holds none.  *touching: it is a touching pair's (its direction longer
 // than the mean of kApartHint and kTouchingHint).
 bool hint_start(const PairFrame &f, const double *h, CentreLine *st, bool *touching) {
-    double nx, ny, r2;
-    if (!hint_unit(h, &nx, &ny, &r2) || !hint_unit(h + 2, &st->c1, &st->sn1) || !hint_unit(h + 4, &st->c2, &st->sn2))
-        return false;
+    // (the three lengths tested first, then made unit side by side: tested
+    // one by one, each square root waited on the last)
+    const double r2 = h[0] * h[0] + h[1] * h[1], r2p1 = h[2] * h[2] + h[3] * h[3], r2p2 = h[4] * h[4] + h[5] * h[5];
+    if (!(unit_length(r2) && unit_length(r2p1) && unit_length(r2p2))) return false;
+    const double r = 1.0 / std::sqrt(r2), rp1 = 1.0 / std::sqrt(r2p1), rp2 = 1.0 / std::sqrt(r2p2);
+    const double nx = h[0] * r, ny = h[1] * r;
+    st->c1 = h[2] * rp1;
+    st->sn1 = h[3] * rp1;
+    st->c2 = h[4] * rp2;
+    st->sn2 = h[5] * rp2;
     constexpr double kBetween = 0.5 * (kApartHint + kTouchingHint);
     *touching = r2 > kBetween * kBetween;
     st->nc = f.c2 * nx + f.sn2 * ny;
