@@ -1111,10 +1111,12 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vd longest = max2(abs_of(dphi) * 5.0, max2(abs_of(dt1), abs_of(dt2)) * 2.5);
             const Vm model = all_of(all_of(H1 < 0.0, H2 > 0.0), longest < 1e3);
             const Vm shorten = longest > 1.0;
-            const Vd shorter = 1.0 / longest;
-            dphi = select(shorten, dphi * shorter, dphi);
-            dt1 = select(shorten, dt1 * shorter, dt1);
-            dt2 = select(shorten, dt2 * shorter, dt2);
+            if (any_lane(shorten)) {  // (rare near an answer: the steps then need not wait on this division)
+                const Vd shorter = 1.0 / longest;
+                dphi = select(shorten, dphi * shorter, dphi);
+                dt1 = select(shorten, dt1 * shorter, dt1);
+                dt2 = select(shorten, dt2 * shorter, dt2);
+            }
             Vd ncn = nc, nsn = ns, c1n = L.c1[v], sn1n = L.sn1[v], c2n = L.c2[v], sn2n = L.sn2[v];
             rotate(&ncn, &nsn, dphi);
             rotate(&c1n, &sn1n, dt1);
