@@ -41,7 +41,7 @@ inline void ask_angles(AngleMemo &angles, const Scene &sc, const egg_pair *pairs
         angles.ask(p.i, q1.theta);
         angles.ask(p.j, q2.theta);
     }
-    angles.compute_queued();
+    angles.compute_asked();
 }
 
 int batch_contacts(const Scene &scene, const egg_pair *pairs, int npairs, const Settings &set, Level level,

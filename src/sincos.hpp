@@ -73,35 +73,41 @@ inline void sincos_angle(double x, double *c, double *s) {
 // angle function of particle i, for frame_from_angles, and computes any
 // particle not asked for, or whose slot another took.
 struct AngleMemo {
-    static constexpr int kSlots = 256;
+    static constexpr int kSlots = 256, kAsked = 128;  // (a chunk's 64 pairs ask at most 128: a multiple of kWidth)
     int index[kSlots];
     double c[kSlots], s[kSlots];
-    int queued = 0, queue[kWidth];
-    double theta[kWidth];
+    int asked = 0, slot[kAsked];
+    double theta[kAsked];
     AngleMemo() {
         for (int m = 0; m < kSlots; ++m) index[m] = -1;
     }
+    // (without a branch on the slot: whether it is free is unpredictable)
     void ask(int i, double angle) {
+        if (asked == kAsked) return;
         const int m = i & (kSlots - 1);
-        if (index[m] != -1) return;
-        index[m] = i;
-        queue[queued] = m;
-        theta[queued++] = angle;
-        if (queued == kWidth) compute_queued();
+        const bool free = index[m] == -1;
+        index[m] = free ? i : index[m];
+        slot[asked] = m;
+        theta[asked] = angle;
+        asked += free;
     }
     // the asked angles' values, before the first of()
-    void compute_queued() {
-        Vd x{};
-        for (int l = 0; l < queued; ++l) x[l] = theta[l];
-        Vd cv, sv;
-        sincos_reduced(x, &cv, &sv);
-        const bool reduced = !any_lane(not_of(abs_of(x) < kReducedAngle));
-        for (int l = 0; l < queued; ++l) {
-            c[queue[l]] = cv[l];
-            s[queue[l]] = sv[l];
-            if (!reduced) sincos_angle(theta[l], &c[queue[l]], &s[queue[l]]);
+    void compute_asked() {
+        for (int k = asked; k < kAsked && k % kWidth != 0; ++k) theta[k] = 0.0;  // (the last vector's spare lanes)
+        for (int k = 0; k < asked; k += kWidth) {
+            Vd x;
+            for (int l = 0; l < kWidth; ++l) x[l] = theta[k + l];
+            Vd cv, sv;
+            sincos_reduced(x, &cv, &sv);
+            const bool reduced = !any_lane(not_of(abs_of(x) < kReducedAngle));
+            for (int l = 0; l < kWidth && k + l < asked; ++l) {
+                const int m = slot[k + l];
+                c[m] = cv[l];
+                s[m] = sv[l];
+                if (!reduced) sincos_angle(theta[k + l], &c[m], &s[m]);
+            }
         }
-        queued = 0;
+        asked = 0;
     }
     auto of(int i) {
         return [this, i](double angle, double *cos_out, double *sin_out) {

@@ -103,8 +103,8 @@ void test_angles(void **) {
     for (double x : far) angles[n++] = x;
     egg::AngleMemo memo;
     for (int i = 0; i < n; ++i) memo.ask(i, angles[i]);
-    memo.ask(n - 1 + egg::AngleMemo::kSlots, 1.0);  // (its slot is taken: not queued)
-    memo.compute_queued();
+    memo.ask(n - 1 + egg::AngleMemo::kSlots, 1.0);  // (its slot is taken: not asked)
+    memo.compute_asked();
     for (int i = 0; i < n; ++i) {
         double c, s, c1, s1;
         memo.of(i)(angles[i], &c, &s);
