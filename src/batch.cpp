@@ -100,7 +100,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
         return penetration_chunk(sc, pairs, begin, end, set, ch.out, ch.rejected, gaps ? ch.gap : nullptr, hints, warm);
     auto one_at_a_time = [&](int slot) {
         const egg_pair &p = pairs[begin + slot];
-        ch.out[slot] = egg_contact{};
+        clear_contact(&ch.out[slot]);
         pair_query(sc.shapes[sc.shape_of[p.i]], sc.poses[p.i], sc.shapes[sc.shape_of[p.j]], sc.poses[p.j], set,
                    level, &ch.out[slot]);
     };
@@ -109,7 +109,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     ask_angles(angles, sc, pairs, begin, end);
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
-        ch.out[slot] = egg_contact{};
+        clear_contact(&ch.out[slot]);
         if (gaps) ch.gap[slot] = 0.0;  // (a search's miss proves no gap)
         const Route route = prepare(sc, pairs[k], set, level, angles, ch.work[slot], &ch.rejected[slot],
                                     gaps ? &ch.gap[slot] : nullptr);

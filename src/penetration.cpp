@@ -968,7 +968,7 @@ double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, co
 EGG_HOT_CLONES int penetration_impl(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2,
                                     const egg_pose &q2, const Settings &set, egg_contact *out, bool *circles_apart,
                                     double *gap) {
-    *out = egg_contact{};
+    clear_contact(out);
     if (gap) *gap = 0.0;
     PairFrame f;
     const bool apart = !pair_frame(s1, q1, s2, q2, &f);
@@ -1273,7 +1273,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
     for (int k = begin; k < end; ++k) {
         const egg_pair &p = pairs[k];
         const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
-        out[k - begin] = egg_contact{};
+        clear_contact(&out[k - begin]);
         CentreLine st{};  // (written by hint_start or centre_line_start before the lanes read it)
         bool hinted = false;  // st holds the pair's hint
         PairFrame f;

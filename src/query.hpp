@@ -8,6 +8,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 
 // The pair, depth and wall queries and the batch's chunks are compiled twice
 // on x86-64 with GCC: for the baseline and for x86-64-v3 (AVX2), whose
@@ -86,6 +87,19 @@ int pair_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, con
 // gap that proved the pair apart, 0 if it touches (proved_gap, query.hpp).
 int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                       const Settings &set, egg_contact *out, bool *circles_apart = nullptr, double *gap = nullptr);
+
+// *c = egg_contact{} in four vector stores, for the batches' every pair:
+// GCC makes egg_contact{} (and a memset of it) a rep stosq, whose start-up
+// costs far more than the stores.
+inline void clear_contact(egg_contact *c) {
+    static_assert(sizeof(egg_contact) > 3 * sizeof(Vd) && sizeof(egg_contact) <= 4 * sizeof(Vd), "four stores");
+    unsigned char *const p = reinterpret_cast<unsigned char *>(c);
+    const Vd zero{};
+    std::memcpy(p, &zero, sizeof zero);
+    std::memcpy(p + sizeof zero, &zero, sizeof zero);
+    std::memcpy(p + 2 * sizeof zero, &zero, sizeof zero);
+    std::memcpy(p + sizeof(egg_contact) - sizeof zero, &zero, sizeof zero);  // (overlapping the third)
+}
 
 // A wall, point or segment so far from the egg that their coordinates'
 // differences (or the contact's points) overflow: no answer can be formed
