@@ -351,8 +351,11 @@ void PairEgg::contacts()
     for (int k = 0; k < npairs; k++) {
         const int i = cand[k].i, j = cand[k].j;
         if (tag[i] == tag[j]) stop_one(lmp, FLERR, "pair_style egg: an egg meets its own periodic image (box too small)");
-        pairs_[k].i = tag[i] < tag[j] ? i : j;
-        pairs_[k].j = tag[i] < tag[j] ? j : i;
+        // (the lower tag first, by a mask: which is first is a coin toss, and
+        // GCC branched on it)
+        const int swap = -static_cast<int>(tag[j] < tag[i]), other = (i ^ j) & swap;
+        pairs_[k].i = i ^ other;
+        pairs_[k].j = j ^ other;
     }
     // grown, never shrunk: value-initialising them every step would cost more
     // than the contacts of a granular gas

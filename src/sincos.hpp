@@ -85,8 +85,8 @@ struct AngleMemo {
     void ask(int i, double angle) {
         if (asked == kAsked) return;
         const int m = i & (kSlots - 1);
-        const bool free = index[m] == -1;
-        index[m] = free ? i : index[m];
+        const int held = index[m], free = held == -1;
+        index[m] = held ^ ((held ^ i) & -free);  // (i where free: GCC branched on `free ? i : held`)
         slot[asked] = m;
         theta[asked] = angle;
         asked += free;
