@@ -125,6 +125,8 @@ private:
         int e, i, j;  // a candidate's neighbour-list entry and atoms, in the list's order
     };
     std::vector<Entry> entry_;   // by candidate, then by candidate pair
+    std::vector<Entry> list_;    // by neighbour-list entry, made afresh with the gaps (one loop over
+                                 // the entries: a loop per atom mispredicts its every end)
     std::vector<double> gaps_;   // by candidate pair
     // the tangential springs by neighbour-list entry too (the history's store
     // is by atom and partner ID, for the atoms' migration and restarts): an

@@ -307,6 +307,12 @@ void PairEgg::contacts()
         expiry_.assign(entries, 0.0);
         if (skip_apart_) hint_.assign(static_cast<size_t>(entries) * EGG_HINT_DOUBLES, 0.0);
         path_steps_ = 0;
+        list_.resize(entries);
+        for (int ii = 0, e = 0; ii < list->inum; ii++) {
+            const int i = list->ilist[ii];
+            const int *jlist = list->firstneigh[i];
+            for (int jj = 0; jj < list->numneigh[i]; jj++, e++) list_[e] = Entry{e, i, jlist[jj] & NEIGHMASK};
+        }
     }
     // this step's poses, and each path's step since the last (poses_ still
     // holds the last step's); x is LAMMPS' contiguous n x 3 block
@@ -335,17 +341,12 @@ void PairEgg::contacts()
     if (static_cast<int>(entry_.size()) < entries) entry_.resize(entries);
     Entry *const cand = entry_.data();
     const double *const expiry = expiry_.data();
+    const Entry *const in_list = list_.data();
     int npairs = 0;
-    for (int ii = 0, e = 0; ii < list->inum; ii++) {
-        const int i = list->ilist[ii];
-        const int *jlist = list->firstneigh[i];
-        const double path_i = path[i];
-        const int nj = list->numneigh[i];
-        for (int jj = 0; jj < nj; jj++, e++) {
-            const int j = jlist[jj] & NEIGHMASK;
-            cand[npairs] = Entry{e, i, j};
-            npairs += !((path_i + path[j]) * kPathUp < expiry[e]);
-        }
+    for (int e = 0; e < entries; e++) {
+        const Entry c = in_list[e];
+        cand[npairs] = c;
+        npairs += !((path[c.i] + path[c.j]) * kPathUp < expiry[e]);
     }
     pairs_.resize(npairs);
     for (int k = 0; k < npairs; k++) {
@@ -391,7 +392,8 @@ void PairEgg::contacts()
     if (skip_apart_)
         for (int k = 0; k < npairs; k++) {
             const Entry &c = cand[k];
-            expiry_[c.e] = gaps_[k] > 0.0 ? gaps_[k] + (path[c.i] + path[c.j]) : 0.0;
+            // (gaps_[k] > 0 ? gaps_[k] + paths : 0, by a product: which is a coin toss in a gas)
+            expiry_[c.e] = (gaps_[k] + (path[c.i] + path[c.j])) * (gaps_[k] > 0.0);
             if (warm_ || gaps_[k] > 0.0)
                 std::memcpy(&hint_[c.e * EGG_HINT_DOUBLES], &hints_[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
         }

@@ -37,9 +37,9 @@ inline void ask_angles(AngleMemo &angles, const Scene &sc, const egg_pair *pairs
     for (int k = begin; k < end; ++k) {
         const egg_pair &p = pairs[k];
         const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
-        if (!circles_meet(sc.shapes[sc.shape_of[p.i]], q1, sc.shapes[sc.shape_of[p.j]], q2)) continue;
-        angles.ask(p.i, q1.theta);
-        angles.ask(p.j, q2.theta);
+        const bool meet = circles_meet(sc.shapes[sc.shape_of[p.i]], q1, sc.shapes[sc.shape_of[p.j]], q2);
+        angles.ask(p.i, q1.theta, meet);
+        angles.ask(p.j, q2.theta, meet);
     }
     angles.compute_asked();
 }

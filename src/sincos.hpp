@@ -81,11 +81,11 @@ struct AngleMemo {
     AngleMemo() {
         for (int m = 0; m < kSlots; ++m) index[m] = -1;
     }
-    // (without a branch on the slot: whether it is free is unpredictable)
-    void ask(int i, double angle) {
+    // (without a branch on the slot or on `wanted`: either is a coin toss)
+    void ask(int i, double angle, bool wanted = true) {
         if (asked == kAsked) return;
         const int m = i & (kSlots - 1);
-        const int held = index[m], free = held == -1;
+        const int held = index[m], free = wanted && held == -1;
         index[m] = held ^ ((held ^ i) & -free);  // (i where free: GCC branched on `free ? i : held`)
         slot[asked] = m;
         theta[asked] = angle;
