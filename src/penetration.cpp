@@ -926,14 +926,25 @@ bool hint_start(const PairFrame &f, const double *h, CentreLine *st, bool *touch
     // one by one, each square root waited on the last)
     const double r2 = h[0] * h[0] + h[1] * h[1], r2p1 = h[2] * h[2] + h[3] * h[3], r2p2 = h[4] * h[4] + h[5] * h[5];
     if (!(unit_length(r2) && unit_length(r2p1) && unit_length(r2p2))) return false;
-    const double r = 1.0 / std::sqrt(r2), rp1 = 1.0 / std::sqrt(r2p1), rp2 = 1.0 / std::sqrt(r2p2);
+    constexpr double kBetween = 0.5 * (kApartHint + kTouchingHint);
+    *touching = r2 > kBetween * kBetween;
+    // A hint this library wrote is of its length to a few roundings, and is
+    // taken as it is (the direction scaled back by a constant): its points
+    // lie off the boundary by about 2e-15 of the egg's size, far inside
+    // the 1e-12 that gaps give up for rounding (proved_gap) and the
+    // search's accuracy.  Any other is made unit.  (The square roots and
+    // divisions, on the way to the lanes, were 5% of a pack's step.)
+    constexpr double kInvTouching = 1.0 / kTouchingHint, kInvApart = 1.0 / kApartHint, kNearUnit = 4e-15;
+    const double inv = *touching ? kInvTouching : kInvApart;
+    const bool as_written = max2(std::fabs(r2 * (inv * inv) - 1.0), max2(std::fabs(r2p1 - 1.0), std::fabs(r2p2 - 1.0))) <
+                            kNearUnit;
+    const double r = as_written ? inv : 1.0 / std::sqrt(r2);
+    const double rp1 = as_written ? 1.0 : 1.0 / std::sqrt(r2p1), rp2 = as_written ? 1.0 : 1.0 / std::sqrt(r2p2);
     const double nx = h[0] * r, ny = h[1] * r;
     st->c1 = h[2] * rp1;
     st->sn1 = h[3] * rp1;
     st->c2 = h[4] * rp2;
     st->sn2 = h[5] * rp2;
-    constexpr double kBetween = 0.5 * (kApartHint + kTouchingHint);
-    *touching = r2 > kBetween * kBetween;
     st->nc = f.c2 * nx + f.sn2 * ny;
     st->ns = f.c2 * ny - f.sn2 * nx;
     return true;

@@ -504,7 +504,8 @@ static void hinted_free(hinted_scene *h) {
    bit, gaps that hold (check_gaps), and fewer iterations.  Then hints of
    any value, the last ones turned and stretched (lengths 0.6 to 1.6: many
    up to 1.25 still prove a gap, which must hold; longer ones are a
-   touching pair's, searched) and garbage (NaN, Inf, huge, tiny),
+   touching pair's, searched), their points 1e-7 short of unit, and
+   garbage (NaN, Inf, huge, tiny),
    give the same; the GP levels and the GSL solver make every hint none
    (its direction zero). */
 static void test_batch_hints(void **state) {
@@ -527,6 +528,41 @@ static void test_batch_hints(void **state) {
         }
     check_gaps_hinted(&h.sc, h.p, h.np, EGG_LEVEL_DEPTH, NULL, h.hints, 0, &share, &spent);
     print_message("hints turned and stretched: %.3f of the apart ones have a gap, iterations %.3f\n", share, spent);
+    {
+        /* the last call's hints with their points pulled 1e-7 inside their
+           eggs (a hint within a few roundings of its lengths is taken as it
+           is; these must be made unit): a gap proved at those points as
+           they are would exceed the distance by about 1e-7 of the sizes.
+           60 gaps against the long-double distance */
+        const size_t m = (size_t)h.np;
+        egg_contact *c = (egg_contact *)malloc(m * sizeof(egg_contact));
+        int *w = (int *)malloc(m * sizeof(int));
+        double *gaps = (double *)malloc(m * sizeof(double));
+        int n = 0, checked = 0;
+        for (k = 0; k < h.np * EGG_HINT_DOUBLES; ++k)
+            if (k % EGG_HINT_DOUBLES >= 2) h.hints[k] *= 1.0 - 1e-7;
+        assert_int_equal(egg_batch_contacts_hinted(h.sc.n, h.sc.shapes, h.sc.nshapes, h.sc.shape_of, h.sc.poses, h.p,
+                                                   h.np, EGG_LEVEL_DEPTH, NULL, 1, w, c, h.np, &n, NULL, gaps, h.hints,
+                                                   0),
+                         EGG_OK);
+        for (k = 0; k < h.np && checked < 60; ++k) {
+            const egg_shape *s1 = &h.sc.shapes[h.sc.shape_of[h.p[k].i]], *s2 = &h.sc.shapes[h.sc.shape_of[h.p[k].j]];
+            const egg_pose *q1 = &h.sc.poses[h.p[k].i], *q2 = &h.sc.poses[h.p[k].j];
+            ref_egg e1, e2;
+            long double dn[2], p1[2], p2[2], dist;
+            if (!(gaps[k] > 0.0)) continue;
+            ref_make(&e1, s1->a, s1->b, s1->K, q1->x, q1->y, q1->theta);
+            ref_make(&e2, s2->a, s2->b, s2->K, q2->x, q2->y, q2->theta);
+            dist = -ref_mtd(&e1, &e2, dn, p1, p2);
+            if (!(gaps[k] <= dist + 1e-13 * (s1->rbound + s2->rbound)))
+                fail_msg("pair %d, hint 1e-7 short: gap %.17g above the distance %.17Lg", k, gaps[k], dist);
+            ++checked;
+        }
+        assert_int_equal(checked, 60);
+        free(gaps);
+        free(w);
+        free(c);
+    }
     for (k = 0; k < h.np * EGG_HINT_DOUBLES; ++k) {
         static const double odd[] = {0.0, 1e300, -1e-300, 0.9, 3.0};
         h.hints[k] = k % 7 == 0 ? NAN : k % 11 == 0 ? INFINITY : odd[k % 5];
