@@ -8,7 +8,8 @@
 //   host_check ranks     (under mpirun -np 2) the same settling run on 2 ranks
 //                        and on 1 rank, with the default contact
 //   host_check crowd     (under mpirun -np 2) a large disc touched by 44 small
-//                        ones, on 2 ranks and on 1: every spring kept
+//                        ones, on 2 ranks and on 1: every spring kept, also
+//                        through a restart file written on 2 ranks
 //   host_check library   the pair style's contacts and forces against
 //                        egg_batch_contacts over all pairs (contact gp) or
 //                        egg_penetration_query pair by pair (contact depth) and
@@ -408,19 +409,25 @@ std::string crowd_scene(bool kept_lists)
            "timestep 1e-6\nthermo_style custom step atoms\nrun " + std::to_string(kCrowdSteps) + "\n";
 }
 
+// The springs the large disc (ID 1) holds, on its owner rank; -1 on none.
+int crowd_springs(Instance &in)
+{
+    LAMMPS *lmp = in.lmp;
+    const egg_host::FixEggHistory *history = egg_host::find_pair_egg(lmp, "host_check")->history();
+    int mine = -1, held = -1;
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+        if (lmp->atom->tag[i] == 1) mine = history ? history->count(i) : -1;
+    MPI_Allreduce(&mine, &held, 1, MPI_INT, MPI_MAX, lmp->world);
+    return held;
+}
+
 // The forces and torques of the run against the force law applied by hand
 // to the library's contacts, each spring advanced kCrowdSteps times.
 void crowd_check(Instance &in, bool kept, const char *label)
 {
     LAMMPS *lmp = in.lmp;
     egg_host::PairEgg *pair = egg_host::find_pair_egg(lmp, "host_check");
-    // the springs the large disc holds, on its owner rank
-    const egg_host::FixEggHistory *history = pair->history();
-    int mine = -1;
-    for (int i = 0; i < lmp->atom->nlocal; i++)
-        if (lmp->atom->tag[i] == 1) mine = history ? history->count(i) : -1;
-    int held = -1;
-    MPI_Allreduce(&mine, &held, 1, MPI_INT, MPI_MAX, lmp->world);
+    const int held = crowd_springs(in);
     int nprocs, me;
     MPI_Comm_size(lmp->world, &nprocs);
     MPI_Comm_rank(lmp->world, &me);
@@ -477,6 +484,32 @@ void crowd_check(Instance &in, bool kept, const char *label)
     check(df <= 1e-9 * fs && dtq <= 1e-9 * ts && ts > 0.0, what);
 }
 
+// A restart file written with the large disc on rank 1, where rank 0's
+// eggs hold a spring each, read back on the same ranks: the large disc
+// keeps its springs (each atom's record has room for the most that an atom
+// of any rank holds, not rank 0's most: FixEggHistory::maxsize_restart).
+void crowd_restart(Instance &written)
+{
+    const char *file = "host_check_crowd.restart";
+    int me, owner = -1, mine = -1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    for (int i = 0; i < written.lmp->atom->nlocal; i++)
+        if (written.lmp->atom->tag[i] == 1) mine = me;
+    MPI_Allreduce(&mine, &owner, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    written.run(std::string("write_restart ") + file + "\n");
+    Instance back(MPI_COMM_WORLD);
+    back.run(std::string("newton off\ncommunicate single vel yes\nread_restart ") + file +
+             "\nneighbor 0.001 bin\nneigh_modify every 1 delay 0 check no\n"
+             "pair_style egg kn 1e5 kt 1e4 gamman 0 gammat 100 mu 0.5\n"
+             "pair_coeff 1 1 0.005 0.005 0\npair_coeff 2 2 0.00035 0.00035 0\nfix plane all enforce2d\nrun 0\n");
+    const int held = crowd_springs(back);
+    if (me != 0) return;
+    char what[200];
+    std::snprintf(what, sizeof what, "crowd, written on 2 ranks with the large disc on rank %d and read back: it holds %d "
+                  "springs (%d before)", owner, held, kCrowd);
+    check(owner == 1 && held == kCrowd, what);
+}
+
 void crowd()
 {
     int me, nprocs;
@@ -489,6 +522,7 @@ void crowd()
             Instance all(MPI_COMM_WORLD);
             all.run(crowd_scene(kept));
             crowd_check(all, kept, ((nprocs == 1 ? "one rank" : "the large disc crossing between the ranks") + lists).c_str());
+            if (nprocs == 2 && !kept) crowd_restart(all);
         }
         if (me == 0 && nprocs > 1) {
             Instance one(solo);
