@@ -913,9 +913,9 @@ inline void answer_hint(const egg_shape &s1, const egg_pose &q1, const egg_shape
 }
 
 // A hint's pair of numbers (x, y), x^2 + y^2 = r2, is used only if its
-// length is from 0.5 to 2, and then made unit (a hint is a caller's guess:
-// whatever it holds, only boundary points and a unit direction enter the
-// bound).
+// length is from 0.5 to 2, and then made unit unless it is already, to a
+// few roundings (hint_start): a hint is a caller's guess, and whatever it
+// holds, only boundary points and a unit direction enter the bound.
 inline bool unit_length(double r2) { return r2 > 0.25 && r2 < 4.0; }
 
 // A hint as a start of the first descent (egg 2's frame); false where it

@@ -208,15 +208,15 @@ inline CirclePoints circle_points(const egg_shape &s1, const egg_shape &s2, cons
 // then the frame.
 bool pair_frame(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2, PairFrame *f);
 
-// pair_frame, each pose's cos and sin from angle1(theta, &c, &s) and
-// angle2 (sincos_angle, or the batch's memo of its values), asked only
-// when the circles meet.
 // The bounding circles meet (egg_precheck's test).
 inline bool circles_meet(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2) {
     const double dx = q1.x - q2.x, dy = q1.y - q2.y, rs = s1.rcheck + s2.rcheck;
     return !(dx * dx + dy * dy > rs * rs);
 }
 
+// pair_frame, each pose's cos and sin from angle1(theta, &c, &s) and
+// angle2 (sincos_angle, or the batch's memo of its values), asked only
+// when the circles meet.
 template <class Angle1, class Angle2>
 inline bool frame_from_angles(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                               Angle1 angle1, Angle2 angle2, PairFrame *f) {

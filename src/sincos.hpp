@@ -12,7 +12,7 @@
 
 namespace egg {
 
-constexpr double kReducedAngle = 1e5;  // below it the reduction is exact (below)
+constexpr double kReducedAngle = 1e5;  // below it the reduction by pi/2 is exact (sincos_reduced)
 
 // The quadrant's turn of the reduced angle's (cr, sr): t = x 2/pi + 1.5 2^52
 // holds k mod 4 in its last two bits (1.5 2^52 is a multiple of 4).
@@ -67,11 +67,11 @@ inline void sincos_angle(double x, double *c, double *s) {
 
 // Each particle's cos and sin for a batch's chunk, where a particle meets
 // several neighbours: a memo by particle index, 256 slots by a mask (a
-// chunk's 64 pairs name at most 128 particles), on the
-// caller's stack; sincos_angle's values, so the same bits.  ask() names a
-// particle ahead, and the memo computes those four at a time; of(i) is the
-// angle function of particle i, for frame_from_angles, and computes any
-// particle not asked for, or whose slot another took.
+// chunk's 64 pairs name at most 128 particles), on the caller's stack;
+// sincos_angle's values, so the same bits.  ask() names a particle ahead,
+// compute_asked() computes those four at a time; of(i) is the angle
+// function of particle i, for frame_from_angles, and computes any particle
+// not asked for, or whose slot another took.
 struct AngleMemo {
     static constexpr int kSlots = 256, kAsked = 128;  // (a chunk's 64 pairs ask at most 128: a multiple of kWidth)
     int index[kSlots];
