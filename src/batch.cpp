@@ -59,7 +59,8 @@ EGG_INLINE void run_lockstep(const int *slots, int n, const Settings &set, Goal 
 }
 
 // A pair's frame and class, and its way on: settled (apart), the
-// one-at-a-time query, or the lock-step searches.  (The bounds' axes, exact, are
+// one-at-a-time query, or the lock-step searches (*rejected: the circles'
+// verdict, circles_and_angles').  (The bounds' axes, exact, are
 // tested first on every pair: cheap next to a search, they settle a fifth
 // of a gas's near misses.)
 enum class Route { kSettled, kOneAtATime, kLockstep };
@@ -68,8 +69,9 @@ Route prepare(const Scene &sc, const egg_pair &p, const Settings &set, Level lev
               bool *rejected, double *gap) {
     const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
     const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
-    *rejected = !frame_from_angles(s1, q1, s2, q2, angles.of(p.i), angles.of(p.j), &w.f);
-    // (apart by the circles or the axes: not touching, out stays zero)
+    if (!*rejected) frame_with_angles(s1, q1, s2, q2, angles.of(p.i), angles.of(p.j), &w.f);
+    // (apart by the circles, *rejected as circles_and_angles found it, or
+    // by the axes: not touching, out stays zero)
     if (gap && *rejected) *gap = circles_gap(s1, q1, s2, q2);
     if (*rejected || axes_settle(s1, s2, w.f.T12, gap)) return Route::kSettled;
     w.c = classify(s1, s2, w.f.T12, level, set.solver, &w.u);
@@ -106,7 +108,7 @@ EGG_HOT_CLONES void solve_chunk(const Scene &sc, const egg_pair *pairs, int begi
     };
     int n1 = 0;
     AngleMemo angles;  // (each particle's cos and sin once per chunk)
-    ask_angles(angles, sc, pairs, begin, end);
+    circles_and_angles(angles, sc, pairs, begin, end, ch.rejected);
     for (int k = begin; k < end; ++k) {
         const int slot = k - begin;
         clear_contact(&ch.out[slot]);

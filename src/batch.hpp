@@ -32,12 +32,16 @@ struct BatchOut {
     bool warm;               // and a hint that does not settle its pair starts its search
 };
 
-// A chunk's angles, asked ahead (AngleMemo::ask) for each pair whose circles meet.
-inline void ask_angles(AngleMemo &angles, const Scene &sc, const egg_pair *pairs, int begin, int end) {
+// A chunk's bounding-circle test, each pair's once: apart[k - begin] for
+// pairs[k], and the angles of each pair whose circles meet asked ahead
+// (AngleMemo::ask) for frame_with_angles.
+inline void circles_and_angles(AngleMemo &angles, const Scene &sc, const egg_pair *pairs, int begin, int end,
+                               bool *apart) {
     for (int k = begin; k < end; ++k) {
         const egg_pair &p = pairs[k];
         const egg_pose &q1 = sc.poses[p.i], &q2 = sc.poses[p.j];
         const bool meet = circles_meet(sc.shapes[sc.shape_of[p.i]], q1, sc.shapes[sc.shape_of[p.j]], q2);
+        apart[k - begin] = !meet;
         angles.ask(p.i, q1.theta, meet);
         angles.ask(p.j, q2.theta, meet);
     }

@@ -1231,7 +1231,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         return;
     }
     AngleMemo angles;  // (each particle's cos and sin once per chunk)
-    ask_angles(angles, sc, pairs, begin, end);
+    circles_and_angles(angles, sc, pairs, begin, end, rejected);
     DepthLanes L;
     PairFrame frames[kDepthLanes];
     int which[kDepthLanes], n = 0;
@@ -1288,8 +1288,8 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         CentreLine st{};  // (written by hint_start or centre_line_start before the lanes read it)
         bool hinted = false;  // st holds the pair's hint
         PairFrame f;
-        const bool apart = !frame_from_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
-        rejected[k - begin] = apart;
+        const bool apart = rejected[k - begin];
+        if (!apart) frame_with_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
         if constexpr (kGaps) {
             // a hint that proves the pair apart settles it; any other is

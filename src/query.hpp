@@ -92,9 +92,10 @@ int penetration_query(const egg_shape &s1, const egg_pose &q1, const egg_shape &
 // GCC makes egg_contact{} (and a memset of it) a rep stosq, whose start-up
 // costs far more than the stores.
 inline void clear_contact(egg_contact *c) {
-    static_assert(sizeof(egg_contact) > 3 * sizeof(Vd) && sizeof(egg_contact) <= 4 * sizeof(Vd), "four stores");
+    typedef double Quad __attribute__((vector_size(4 * sizeof(double))));  // (not the lanes' Vd: any width)
+    static_assert(sizeof(egg_contact) > 3 * sizeof(Quad) && sizeof(egg_contact) <= 4 * sizeof(Quad), "four stores");
     unsigned char *const p = reinterpret_cast<unsigned char *>(c);
-    const Vd zero{};
+    const Quad zero{};
     std::memcpy(p, &zero, sizeof zero);
     std::memcpy(p + sizeof zero, &zero, sizeof zero);
     std::memcpy(p + 2 * sizeof zero, &zero, sizeof zero);
@@ -214,16 +215,22 @@ inline bool circles_meet(const egg_shape &s1, const egg_pose &q1, const egg_shap
     return !(dx * dx + dy * dy > rs * rs);
 }
 
-// pair_frame, each pose's cos and sin from angle1(theta, &c, &s) and
-// angle2 (sincos_angle, or the batch's memo of its values), asked only
-// when the circles meet.
+// The frame of a pair whose circles meet, each pose's cos and sin from
+// angle1(theta, &c, &s) and angle2 (sincos_angle, or the batch's memo of
+// its values).
+template <class Angle1, class Angle2>
+inline void frame_with_angles(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
+                              Angle1 angle1, Angle2 angle2, PairFrame *f) {
+    angle1(q1.theta, &f->c1, &f->sn1);
+    angle2(q2.theta, &f->c2, &f->sn2);
+    f->T12 = frame_between(s1, q1, f->c1, f->sn1, s2, q2, f->c2, f->sn2);
+}
+// pair_frame: the angles asked for only when the circles meet.
 template <class Angle1, class Angle2>
 inline bool frame_from_angles(const egg_shape &s1, const egg_pose &q1, const egg_shape &s2, const egg_pose &q2,
                               Angle1 angle1, Angle2 angle2, PairFrame *f) {
     if (!circles_meet(s1, q1, s2, q2)) return false;  // apart: nothing to solve
-    angle1(q1.theta, &f->c1, &f->sn1);
-    angle2(q2.theta, &f->c2, &f->sn2);
-    f->T12 = frame_between(s1, q1, f->c1, f->sn1, s2, q2, f->c2, f->sn2);
+    frame_with_angles(s1, q1, s2, q2, angle1, angle2, f);
     return true;
 }
 

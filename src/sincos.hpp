@@ -70,7 +70,7 @@ inline void sincos_angle(double x, double *c, double *s) {
 // chunk's 64 pairs name at most 128 particles), on the caller's stack;
 // sincos_angle's values, so the same bits.  ask() names a particle ahead,
 // compute_asked() computes those four at a time; of(i) is the angle
-// function of particle i, for frame_from_angles, and computes any particle
+// function of particle i, for frame_with_angles, and computes any particle
 // not asked for, or whose slot another took.
 struct AngleMemo {
     static constexpr int kSlots = 256, kAsked = 128;  // (a chunk's 64 pairs ask at most 128: a multiple of kWidth)
