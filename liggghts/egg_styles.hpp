@@ -255,6 +255,7 @@ private:
     double dtv_ = 0.0, dtf_ = 0.0;
     PairEgg *pair_ = nullptr;
     std::vector<double> inertia_per_mass_;  // J / A by type - 1
+    std::vector<double> mass_per_inertia_;  // A / J by type - 1 (the kicks multiply)
 };
 
 // A number of an input line or an equal-style variable (v_NAME), read when used.

@@ -51,7 +51,11 @@ void FixNVEEgg::init()
     pair_ = find_pair_egg(lmp, "fix nve/egg");
     const int ntypes = atom->ntypes;
     inertia_per_mass_.resize(ntypes);
-    for (int t = 1; t <= ntypes; t++) inertia_per_mass_[t - 1] = pair_->metrics(t).J / pair_->metrics(t).area;
+    mass_per_inertia_.resize(ntypes);
+    for (int t = 1; t <= ntypes; t++) {
+        inertia_per_mass_[t - 1] = pair_->metrics(t).J / pair_->metrics(t).area;
+        mass_per_inertia_[t - 1] = pair_->metrics(t).area / pair_->metrics(t).J;
+    }
     // the mass of a uniform egg; and the atom radius its bounding radius,
     // which is what LIGGGHTS' own tools (time-step checks, dumps) read
     double *rmass = atom->rmass, *radius = atom->radius;
@@ -66,46 +70,57 @@ void FixNVEEgg::init()
 
 namespace {
 
-// Half a step of velocity and spin from the force and torque of an atom,
-// with the atom arrays read once per loop: through atom-> at every atom
-// (which the compiler cannot hoist) the fix took 19% of a demo gas run's
-// instructions, 9% this way.
+// Half a step of velocity and spin from the force and torque of an atom.
+// The arrays are LAMMPS' contiguous n x 3 blocks (x[0], v[0], ...) behind
+// restrict pointers: through the row pointers every store could move a row,
+// so each line reloaded them, and nve/egg took 12% of an extreme gas run's
+// instructions.  Divisions, not loads, were then most of its time: one per
+// atom is left, the spin's is a product with the type's A / J.  (Dividing
+// the dt / 2m in a vectorised loop of their own was no faster.)
 struct HalfKick {
-    double **v, **f, **omega, **torque;
-    const double *rmass, *inertia_per_mass;  // (J / A by type - 1)
-    const int *type;
+    double *__restrict v, *__restrict omega;
+    const double *__restrict f, *__restrict torque, *__restrict rmass, *__restrict mass_per_inertia;
+    const int *__restrict type;
     double dtf;
 
     void operator()(int i) const
     {
         const double dtfm = dtf / rmass[i];
-        v[i][0] += dtfm * f[i][0];
-        v[i][1] += dtfm * f[i][1];
-        omega[i][2] += dtfm / inertia_per_mass[type[i] - 1] * torque[i][2];
+        v[3 * i] += dtfm * f[3 * i];
+        v[3 * i + 1] += dtfm * f[3 * i + 1];
+        omega[3 * i + 2] += dtfm * mass_per_inertia[type[i] - 1] * torque[3 * i + 2];
     }
 };
 
-HalfKick half_kick(const Atom *atom, double dtf, const std::vector<double> &inertia_per_mass)
+// (an empty rank has no rows to take the blocks from)
+double *block(double **a, int n) { return n > 0 ? a[0] : nullptr; }
+
+HalfKick half_kick(const Atom *atom, double dtf, const std::vector<double> &mass_per_inertia)
 {
-    return HalfKick{atom->v, atom->f, atom->omega, atom->torque, atom->rmass, inertia_per_mass.data(), atom->type, dtf};
+    const int n = atom->nlocal;
+    return HalfKick{block(atom->v, n), block(atom->omega, n),   block(atom->f, n), block(atom->torque, n),
+                    atom->rmass,       mass_per_inertia.data(), atom->type,        dtf};
 }
 
 }  // namespace
 
 void FixNVEEgg::initial_integrate(int)
 {
-    const HalfKick kick = half_kick(atom, dtf_, inertia_per_mass_);
-    double **x = atom->x, **v = atom->v, **omega = atom->omega;
-    double *theta = pair_->theta();
-    const int *mask = atom->mask;
+    const HalfKick kick = half_kick(atom, dtf_, mass_per_inertia_);
+    const int n = atom->nlocal;
+    double *__restrict x = block(atom->x, n);
+    const double *v = kick.v, *omega = kick.omega;  // (the kick's own: one restrict pointer per block)
+    double *__restrict theta = pair_->theta();
+    const int *__restrict mask = atom->mask;
+    const int bit = groupbit;
     const double dtv = dtv_;
-    for (int i = 0; i < atom->nlocal; i++) {
-        if (!(mask[i] & groupbit)) continue;
+    for (int i = 0; i < n; i++) {
+        if (!(mask[i] & bit)) continue;
         kick(i);
-        x[i][0] += dtv * v[i][0];
-        x[i][1] += dtv * v[i][1];
+        x[3 * i] += dtv * v[3 * i];
+        x[3 * i + 1] += dtv * v[3 * i + 1];
         // kept in [-pi, pi]: an angle that grows loses its last digits
-        double t = theta[i] + dtv * omega[i][2];
+        double t = theta[i] + dtv * omega[3 * i + 2];
         if (t > M_PI) t -= 2.0 * M_PI;
         else if (t < -M_PI) t += 2.0 * M_PI;
         theta[i] = t;
@@ -114,10 +129,11 @@ void FixNVEEgg::initial_integrate(int)
 
 void FixNVEEgg::final_integrate()
 {
-    const HalfKick kick = half_kick(atom, dtf_, inertia_per_mass_);
-    const int *mask = atom->mask;
-    for (int i = 0; i < atom->nlocal; i++)
-        if (mask[i] & groupbit) kick(i);
+    const HalfKick kick = half_kick(atom, dtf_, mass_per_inertia_);
+    const int n = atom->nlocal, bit = groupbit;
+    const int *__restrict mask = atom->mask;
+    for (int i = 0; i < n; i++)
+        if (mask[i] & bit) kick(i);
 }
 
 }  // namespace egg_host
