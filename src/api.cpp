@@ -59,9 +59,11 @@ bool read_pair(const egg_shape *s1, const egg_pose *q1, const egg_shape *s2, con
 }
 
 // A scene: shapes made by egg_shape_init, indices in range, finite poses.
-// 1 for an Inf or a NaN (its exponent bits all ones), else 0.
-inline unsigned not_finite(double v) {
-    return (egg::bits_of(v) & 0x7ff0000000000000ULL) == 0x7ff0000000000000ULL;
+// The high bit of not_finite(v) is set for an Inf or a NaN (its exponent
+// bits all ones: then ~bits & exponent is 0, and 0 - 1 wraps), else clear.
+inline std::uint64_t not_finite(double v) {
+    constexpr std::uint64_t kExponent = 0x7ff0000000000000ULL;
+    return (~egg::bits_of(v) & kExponent) - 1;
 }
 
 bool read_scene(int n, const egg_shape *shapes, int nshapes, const int *shape_of, const egg_pose *poses,
@@ -70,17 +72,14 @@ bool read_scene(int n, const egg_shape *shapes, int nshapes, const int *shape_of
     for (int k = 0; k < nshapes && n > 0; ++k)
         if (!egg::shape_valid(&shapes[k])) return false;
     // Without a branch per particle (every step of a DEM code reads them
-    // all): an index out of range sets a bit, and so does a coordinate whose
-    // exponent bits are all ones (Inf or NaN; integer operations, which
-    // neither chain on an addition's latency nor depend on the compiler's
-    // floating-point options).
-    unsigned bad = 0;
-    for (int i = 0; i < n; ++i) {
-        const egg_pose &q = poses[i];
-        bad |= (static_cast<unsigned>(shape_of[i]) >= static_cast<unsigned>(nshapes)) | not_finite(q.x) |
-               not_finite(q.y) | not_finite(q.theta);
-    }
-    if (bad) return false;
+    // all): integer operations, which neither chain on an addition's latency
+    // nor depend on the compiler's floating-point options, in two loops that
+    // the compiler vectorises (one loop was 20 instructions a particle).
+    unsigned bad_index = 0;
+    for (int i = 0; i < n; ++i) bad_index |= static_cast<unsigned>(shape_of[i]) >= static_cast<unsigned>(nshapes);
+    std::uint64_t bad_pose = 0;
+    for (int i = 0; i < n; ++i) bad_pose |= not_finite(poses[i].x) | not_finite(poses[i].y) | not_finite(poses[i].theta);
+    if (bad_index | (bad_pose >> 63)) return false;
     *sc = egg::Scene{shapes, shape_of, poses, n};
     return true;
 }

@@ -6,6 +6,7 @@
 #include "reference.h"
 #include "scene.h"
 
+#include <float.h>
 #include <string.h>
 
 static int pair_less(const void *x, const void *y) {
@@ -728,6 +729,44 @@ static void test_batch_buffer_too_small(void **state) {
     scene_free(&sc);
 }
 
+/* Every particle's index and coordinates are read, wherever it sits in the
+   scene (the check runs in vectorised loops with a scalar tail): one bad
+   value at each place is refused, and the largest finite values are not. */
+static void test_bad_scene_anywhere(void **state) {
+    enum { N = 11 };
+    const double bad_values[3] = {NAN, INFINITY, -INFINITY};
+    egg_shape sh[2];
+    egg_pose q[N];
+    int of[N], i, coord, v, count;
+    egg_pair pr[1] = {{0, 1}};
+    (void)state;
+    egg_shape_init(&sh[0], 1.0, 0.6, 0.5);
+    egg_shape_init(&sh[1], 0.8, 0.8, 0.0);
+    for (i = 0; i < N; i++) {
+        q[i].x = 3.0 * i;
+        q[i].y = -DBL_MAX;
+        q[i].theta = DBL_MAX;
+        of[i] = i % 2;
+    }
+    assert_int_equal(egg_broad_phase(N, sh, 2, of, q, 0.0, pr, 1, &count), EGG_OK);
+    for (i = 0; i < N; i++) {
+        for (coord = 0; coord < 3; coord++)
+            for (v = 0; v < 3; v++) {
+                double *slot = coord == 0 ? &q[i].x : coord == 1 ? &q[i].y : &q[i].theta;
+                const double kept = *slot;
+                *slot = bad_values[v];
+                assert_int_equal(egg_broad_phase(N, sh, 2, of, q, 0.0, pr, 1, &count), EGG_EINVAL);
+                *slot = kept;
+            }
+        of[i] = 2;
+        assert_int_equal(egg_broad_phase(N, sh, 2, of, q, 0.0, pr, 1, &count), EGG_EINVAL);
+        of[i] = -1;
+        assert_int_equal(egg_broad_phase(N, sh, 2, of, q, 0.0, pr, 1, &count), EGG_EINVAL);
+        of[i] = i % 2;
+    }
+    assert_int_equal(egg_broad_phase(N, sh, 2, of, q, 0.0, pr, 1, &count), EGG_OK);
+}
+
 static void test_bad_input(void **state) {
     egg_shape sh[2], unmade;
     egg_pose q[3] = {{0, 0, 0}, {1.5, 0, 0}, {3, 0, 0}};
@@ -819,6 +858,7 @@ static void test_bad_input(void **state) {
 int main(void) {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_bad_scene_anywhere),
         cmocka_unit_test(test_broad_phase_exact),
         cmocka_unit_test(test_broad_phase_polydisperse),
         cmocka_unit_test(test_broad_phase_margin),
