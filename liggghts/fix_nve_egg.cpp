@@ -83,12 +83,20 @@ struct HalfKick {
     const int *__restrict type;
     double dtf;
 
-    void operator()(int i) const
+    // (the new velocity and spin returned too: read back from memory, they
+    // waited on their own stores)
+    struct Kicked {
+        double vx, vy, spin;
+    };
+    Kicked operator()(int i) const
     {
         const double dtfm = dtf / rmass[i];
-        v[3 * i] += dtfm * f[3 * i];
-        v[3 * i + 1] += dtfm * f[3 * i + 1];
-        omega[3 * i + 2] += dtfm * mass_per_inertia[type[i] - 1] * torque[3 * i + 2];
+        const Kicked k = {v[3 * i] + dtfm * f[3 * i], v[3 * i + 1] + dtfm * f[3 * i + 1],
+                          omega[3 * i + 2] + dtfm * mass_per_inertia[type[i] - 1] * torque[3 * i + 2]};
+        v[3 * i] = k.vx;
+        v[3 * i + 1] = k.vy;
+        omega[3 * i + 2] = k.spin;
+        return k;
     }
 };
 
@@ -109,18 +117,17 @@ void FixNVEEgg::initial_integrate(int)
     const HalfKick kick = half_kick(atom, dtf_, mass_per_inertia_);
     const int n = atom->nlocal;
     double *__restrict x = block(atom->x, n);
-    const double *v = kick.v, *omega = kick.omega;  // (the kick's own: one restrict pointer per block)
     double *__restrict theta = pair_->theta();
     const int *__restrict mask = atom->mask;
     const int bit = groupbit;
     const double dtv = dtv_;
     for (int i = 0; i < n; i++) {
         if (!(mask[i] & bit)) continue;
-        kick(i);
-        x[3 * i] += dtv * v[3 * i];
-        x[3 * i + 1] += dtv * v[3 * i + 1];
+        const HalfKick::Kicked k = kick(i);
+        x[3 * i] += dtv * k.vx;
+        x[3 * i + 1] += dtv * k.vy;
         // kept in [-pi, pi]: an angle that grows loses its last digits
-        double t = theta[i] + dtv * omega[3 * i + 2];
+        double t = theta[i] + dtv * k.spin;
         if (t > M_PI) t -= 2.0 * M_PI;
         else if (t < -M_PI) t += 2.0 * M_PI;
         theta[i] = t;
