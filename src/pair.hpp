@@ -100,8 +100,10 @@ using CurveMap = CurveMapT<double>;
 
 #if defined(__GNUC__)
 #define EGG_INLINE inline __attribute__((always_inline))
+#define EGG_LAMBDA_INLINE __attribute__((always_inline))  // (after a lambda's parameters)
 #else
 #define EGG_INLINE inline
+#define EGG_LAMBDA_INLINE
 #endif
 
 // The point of A's boundary at (c, s) in B's scaled frame, alone (u as in

@@ -950,29 +950,14 @@ bool hint_start(const PairFrame &f, const double *h, CentreLine *st, bool *touch
     return true;
 }
 
-// The gap a pair's hint proves now (egg_batch_contacts_hinted), 0 if none:
-// the bound at its points along its direction, in today's poses.  A gap
-// below kHintFloor of the smaller b does not count: there the pair is left
-// to its search, so that a hint can never answer where the search's own
-// verdict could differ from it.  A hint that proves a gap moves on by a
-// step of joint_mtd's (downhill, as phase 0), so that from call to call it
-// follows the pair's separating direction (the next call proves it anew).
+// A hint's gap (egg_batch_contacts_hinted): the bound at its points along
+// its direction, in today's poses (hint_gap_lanes).  A gap below
+// kHintFloor of the smaller b does not count: there the pair is left to its
+// search, so that a hint can never answer where the search's own verdict
+// could differ from it.  A hint that proves a gap moves on by a step of
+// joint_mtd's (downhill, as phase 0), so that from call to call it follows
+// the pair's separating direction (the next call proves it anew).
 constexpr double kHintFloor = 1e-9;
-double hint_gap(const egg_shape &s1, const egg_shape &s2, const PairFrame &f, const CentreLine &st, double *h) {
-    double nc = st.nc, ns = st.ns, c1 = st.c1, sn1 = st.sn1, c2 = st.c2, sn2 = st.sn2;
-    const JointPoint j = joint_point(s1, s2, f.T12, nc, ns, c1, sn1, c2, sn2);
-    const double g = joint_gap(j, s1, s2);
-    if (!(g >= kHintFloor * min2(s1.b, s2.b))) return 0.0;
-    double dphi, dt1, dt2, longest;
-    bool newton;
-    if (joint_step(j, true, dphi, dt1, dt2, newton, longest)) {
-        rotate(&nc, &ns, dphi);
-        rotate(&c1, &sn1, dt1);
-        rotate(&c2, &sn2, dt2);
-        write_hint(f, nc, ns, c1, sn1, c2, sn2, kApartHint, h);
-    }
-    return g;
-}
 
 // The depth query, cloned as the pair query is (query.hpp), and internal
 // for the same reason: the clones' dispatcher stays out of the symbols.
@@ -1082,6 +1067,54 @@ struct DepthLanes {
     }
 };
 
+// joint_mtd's model and step (joint_point, proves_apart, joint_step with
+// downhill) for the lanes of group v: the same operations in the same
+// order, so each lane has the bits of the one-at-a-time search.
+struct LaneStep {
+    CurvePointT<Vd> q;                  // egg 2's point
+    Vd P1x, P1y, depth;                 // egg 1's point, the depth along n
+    NearMiss<Vd> b;                     // the near-miss bound at the points
+    Vm apart;                           // proves_apart
+    Vd dphi, dt1, dt2, longest;         // the step, shortened to the trust region
+    Vm newton, model;                   // a Newton step; joint_step's true
+};
+EGG_INLINE LaneStep lane_step(const DepthLanes &L, int v) {
+    LaneStep j;
+    const Vd nc = L.nc[v], ns = L.ns[v];
+    const CurvePointT<Vd> p = L.point1(v);
+    const CurvePointT<Vd> &q = j.q = L.point2(v);
+    const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
+    const Vd vx = -uy, vy = ux;
+    const Vd G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
+    const Vd G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
+    j.P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v];
+    j.P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
+    const Vd Dx = j.P1x - q.x, Dy = j.P1y - q.y;
+    const Vd depth = j.depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
+    j.b = near_miss(G1, M1, G2, M2, L.rho1[v], L.rho2[v]);
+    j.apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)), j.b.slack < -depth * j.b.room);
+    const Vd B1 = M1, B2 = -M2;
+    const Vd iH1 = 1.0 / H1, iH2 = 1.0 / H2;
+    const Vd S2 = -depth - B1 * M1 * iH1 - B2 * M2 * iH2;
+    j.newton = S2 > 0.0;  // (else the longest step downhill: joint_mtd's downhill)
+    const Vd descent = -G3 + B1 * G1 * iH1 + B2 * G2 * iH2;
+    Vd dphi = select(j.newton, descent / S2, copysign_of(splat(0.2), descent));
+    Vd dt1 = (-G1 - M1 * dphi) * iH1, dt2 = (-G2 - M2 * dphi) * iH2;
+    const Vd longest = j.longest = max2(abs_of(dphi) * 5.0, max2(abs_of(dt1), abs_of(dt2)) * 2.5);
+    j.model = all_of(all_of(H1 < 0.0, H2 > 0.0), longest < 1e3);
+    const Vm shorten = longest > 1.0;
+    if (any_lane(shorten)) {  // (rare near an answer: the steps then need not wait on this division)
+        const Vd shorter = 1.0 / longest;
+        dphi = select(shorten, dphi * shorter, dphi);
+        dt1 = select(shorten, dt1 * shorter, dt1);
+        dt2 = select(shorten, dt2 * shorter, dt2);
+    }
+    j.dphi = dphi;
+    j.dt1 = dt1;
+    j.dt2 = dt2;
+    return j;
+}
+
 // joint_mtd's loop over lanes [0, n) (the rest idle); kGaps: and each
 // separating direction's bound (egg_batch_contacts_gaps)
 template <bool kGaps>
@@ -1100,34 +1133,11 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
             const Vm active = L.state[v] == kDescending;
             if (!any_lane(active)) continue;
             const Vd nc = L.nc[v], ns = L.ns[v];
-            const CurvePointT<Vd> p = L.point1(v);
-            const CurvePointT<Vd> q = L.point2(v);
-            const Vd ux = L.r00[v] * nc + L.r10[v] * ns, uy = L.r01[v] * nc + L.r11[v] * ns;
-            const Vd vx = -uy, vy = ux;
-            const Vd G1 = p.dx * ux + p.dy * uy, H1 = p.ddx * ux + p.ddy * uy, M1 = p.dx * vx + p.dy * vy;
-            const Vd G2 = q.dx * nc + q.dy * ns, H2 = q.ddx * nc + q.ddy * ns, M2 = q.dy * nc - q.dx * ns;
-            const Vd P1x = L.r00[v] * p.x + L.r01[v] * p.y + L.ox[v], P1y = L.r10[v] * p.x + L.r11[v] * p.y + L.oy[v];
-            const Vd Dx = P1x - q.x, Dy = P1y - q.y;
-            const Vd depth = nc * Dx + ns * Dy, G3 = nc * Dy - ns * Dx;
-            const NearMiss<Vd> b = near_miss(G1, M1, G2, M2, L.rho1[v], L.rho2[v]);
-            const Vd slack = b.slack, room = b.room;
-            const Vm apart = all_of(all_of(depth < 0.0, all_of(M1 > 0.0, M2 < 0.0)), slack < -depth * room);
-            const Vd B1 = M1, B2 = -M2;
-            const Vd iH1 = 1.0 / H1, iH2 = 1.0 / H2;
-            const Vd S2 = -depth - B1 * M1 * iH1 - B2 * M2 * iH2;
-            const Vm newton = S2 > 0.0;  // (else the longest step downhill: joint_mtd's downhill)
-            const Vd descent = -G3 + B1 * G1 * iH1 + B2 * G2 * iH2;
-            Vd dphi = select(newton, descent / S2, copysign_of(splat(0.2), descent));
-            Vd dt1 = (-G1 - M1 * dphi) * iH1, dt2 = (-G2 - M2 * dphi) * iH2;
-            const Vd longest = max2(abs_of(dphi) * 5.0, max2(abs_of(dt1), abs_of(dt2)) * 2.5);
-            const Vm model = all_of(all_of(H1 < 0.0, H2 > 0.0), longest < 1e3);
-            const Vm shorten = longest > 1.0;
-            if (any_lane(shorten)) {  // (rare near an answer: the steps then need not wait on this division)
-                const Vd shorter = 1.0 / longest;
-                dphi = select(shorten, dphi * shorter, dphi);
-                dt1 = select(shorten, dt1 * shorter, dt1);
-                dt2 = select(shorten, dt2 * shorter, dt2);
-            }
+            const LaneStep j = lane_step(L, v);
+            const Vd depth = j.depth, slack = j.b.slack, room = j.b.room, P1x = j.P1x, P1y = j.P1y;
+            const CurvePointT<Vd> &q = j.q;
+            const Vm apart = j.apart, newton = j.newton, model = j.model;
+            const Vd dphi = j.dphi, dt1 = j.dt1, dt2 = j.dt2, longest = j.longest;
             Vd ncn = nc, nsn = ns, c1n = L.c1[v], sn1n = L.sn1[v], c2n = L.c2[v], sn2n = L.sn2[v];
             rotate(&ncn, &nsn, dphi);
             rotate(&c1n, &sn1n, dt1);
@@ -1213,6 +1223,26 @@ EGG_INLINE void depth_lanes_run(DepthLanes &L, int n, const Settings &set) {
     }
 }
 
+// The bound at each apart hint's points and the step that moves the hint
+// on, for the lanes [0, n) of G at once (the rest idle; ellipses as eggs
+// with K = 0: lockstep.hpp): lane_step's bits, as one at a time.  Per
+// lane, G.depth holds the gap the bound proves before proved_gap (-1
+// where it proves none), G.state 1 where the step is taken (joint_step's
+// true), and G's descent the moved hint.  In a gas most candidates are
+// such hints: one at a time, each waited on its square roots and divisions
+// (side by side, 4% of an extreme gas's step).
+EGG_INLINE void hint_gap_lanes(DepthLanes &G, int n) {
+    G.pad(n);
+    for (int v = 0; v < kDepthGroups && v * kWidth < n; ++v) {
+        const LaneStep j = lane_step(G, v);
+        G.depth[v] = select(j.apart, -j.depth - j.b.slack / j.b.room, splat(-1.0));
+        rotate(&G.nc[v], &G.ns[v], j.dphi);
+        rotate(&G.c1[v], &G.sn1[v], j.dt1);
+        rotate(&G.c2[v], &G.sn2[v], j.dt2);
+        G.state[v] = select(j.model, splat(1.0), splat(0.0));
+    }
+}
+
 // The chunk, cloned as the pair query is (query.hpp), and internal for the
 // same reason: the clones' dispatcher stays out of the symbols.  kGaps: gap
 // is written (a separate instance: the plain batch's code stays as it was).
@@ -1281,6 +1311,52 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         }
         n = 0;
     };
+    // a pair on its way to the lanes (not apart by the circles), st its
+    // start if hinted
+    auto descend = [&](int k, const PairFrame &f, CentreLine st, bool hinted) EGG_LAMBDA_INLINE {
+        const egg_pair &p = pairs[k];
+        const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
+        // (a warm start skips the axes: its pair was touching or nearly so
+        // at the last call, and the descent settles a miss as well)
+        if (!hinted && axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) return;
+        if (both_circles(s1, s2) || (!hinted && !centre_line_start(s1, s2, f.T12, &st))) {
+            one_at_a_time(k);
+            return;
+        }
+        L.fill(n, s1, s2, f.T12, st);
+        frames[n] = f;
+        which[n++] = k;
+        if (n == kDepthLanes) flush();
+    };
+    // The apart hints wait for hint_gap_lanes, kDepthLanes at a time: a
+    // hint that proves its pair apart settles it; any other is spent (its
+    // direction made zero: none), or with warm the first descent's start.
+    DepthLanes G;
+    PairFrame gap_frames[kDepthLanes];
+    CentreLine gap_starts[kDepthLanes];  // (G's descent moves on from them)
+    int gap_which[kDepthLanes], ng = 0;
+    auto gap_flush = [&]() EGG_LAMBDA_INLINE {
+        hint_gap_lanes(G, ng);
+        for (int l = 0; l < ng; ++l) {
+            const int k = gap_which[l];
+            const egg_pair &p = pairs[k];
+            const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
+            double *const h = hints + EGG_HINT_DOUBLES * k;
+            const double bound = DepthLanes::at(G.depth, l);
+            const double g = bound >= 0.0 ? proved_gap(bound, s1, s2) : 0.0;  // (joint_gap)
+            if (g >= kHintFloor * min2(s1.b, s2.b)) {
+                gap[k - begin] = g;
+                if (DepthLanes::at(G.state, l) != 0.0)
+                    write_hint(gap_frames[l], DepthLanes::at(G.nc, l), DepthLanes::at(G.ns, l), DepthLanes::at(G.c1, l),
+                               DepthLanes::at(G.sn1, l), DepthLanes::at(G.c2, l), DepthLanes::at(G.sn2, l),
+                               kApartHint, h);
+                continue;
+            }
+            h[0] = h[1] = 0.0;
+            descend(k, gap_frames[l], gap_starts[l], warm);
+        }
+        ng = 0;
+    };
     for (int k = begin; k < end; ++k) {
         const egg_pair &p = pairs[k];
         const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
@@ -1292,16 +1368,16 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         if (!apart) frame_with_angles(s1, sc.poses[p.i], s2, sc.poses[p.j], angles.of(p.i), angles.of(p.j), &f);
         // (as penetration_impl: apart by the circles or the axes, out stays zero)
         if constexpr (kGaps) {
-            // a hint that proves the pair apart settles it; any other is
-            // spent (its direction made zero: none), or with warm the
-            // first descent's start
             double *const h = hints ? hints + EGG_HINT_DOUBLES * k : nullptr;
             if (h && (h[0] != 0.0 || h[1] != 0.0)) {
                 bool touching = false;
                 hinted = !apart && hint_start(f, h, &st, &touching);
-                const double g = hinted && !touching ? hint_gap(s1, s2, f, st, h) : 0.0;
-                if (g > 0.0) {
-                    gap[k - begin] = g;
+                if (hinted && !touching) {
+                    G.fill(ng, s1, s2, f.T12, st);
+                    gap_frames[ng] = f;
+                    gap_starts[ng] = st;
+                    gap_which[ng++] = k;
+                    if (ng == kDepthLanes) gap_flush();
                     continue;
                 }
                 h[0] = h[1] = 0.0;
@@ -1312,18 +1388,10 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             if constexpr (kGaps) gap[k - begin] = circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]);
             continue;
         }
-        // (a warm start skips the axes: its pair was touching or nearly so
-        // at the last call, and the descent settles a miss as well)
-        if (!hinted && axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) continue;
-        if (both_circles(s1, s2) || (!hinted && !centre_line_start(s1, s2, f.T12, &st))) {
-            one_at_a_time(k);
-            continue;
-        }
-        L.fill(n, s1, s2, f.T12, st);
-        frames[n] = f;
-        which[n++] = k;
-        if (n == kDepthLanes) flush();
+        descend(k, f, st, hinted);
     }
+    if constexpr (kGaps)
+        if (ng > 0) gap_flush();
     if (n > 0) flush();
 }
 
