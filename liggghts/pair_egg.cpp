@@ -425,6 +425,10 @@ void PairEgg::compute(int eflag, int vflag)
     forces_.resize(ncontacts_);
     contact_count_ = 0;
     largest_overlap_ = 0.0;
+    // (copies the loop's stores cannot alias: through this and update, each
+    // contact reloaded the law and the time step)
+    const ForceLaw law = law_;
+    const double dt = update->dt;
 
     for (int k = 0; k < ncontacts_; k++) {
         const egg_contact &c = contacts_[k];
@@ -445,7 +449,7 @@ void PairEgg::compute(int eflag, int vflag)
             }
         }
         // (made in its slot: a copy from a temporary cost a store-forwarding stall)
-        forces_[k] = contact_force(law_, en, c.point, c.overlap, bi, bj, meff, update->dt, shear, advance);
+        forces_[k] = contact_force(law, en, c.point, c.overlap, bi, bj, meff, dt, shear, advance);
         const PairForce &pf = forces_[k];
         if (i < nlocal) {
             contact_count_++;
@@ -470,7 +474,7 @@ void PairEgg::compute(int eflag, int vflag)
         }
         if (evflag) {
             // the springs' energy as the pair's (compute pe)
-            const double energy = eflag_either ? spring_energy(law_, c.overlap, shear) : 0.0;
+            const double energy = eflag_either ? spring_energy(law, c.overlap, shear) : 0.0;
             ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
         }
     }
