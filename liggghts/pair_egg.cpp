@@ -423,42 +423,56 @@ void PairEgg::compute(int eflag, int vflag)
     const long long last = steps_;  // (the last step's springs were made at last)
     if (springs && advance) steps_++;
     forces_.resize(ncontacts_);
-    contact_count_ = 0;
-    largest_overlap_ = 0.0;
-    // (copies the loop's stores cannot alias: through this and update, each
-    // contact reloaded the law and the time step)
+    // The loop reads locals: the members, through this, the compiler
+    // reloaded after every store that could change them (the law and the
+    // time step behind update, a reference: 7% of a pack's step), and
+    // after the rare calls into the history's store.
     const ForceLaw law = law_;
     const double dt = update->dt;
+    const int ncontacts = ncontacts_;
+    const long long now = steps_;
+    const bool from_store = springs_from_store_;
+    const egg_contact *const contacts = contacts_.data();
+    const egg_pair *const pairs = pairs_.data();
+    const int *const which = which_.data();
+    const Entry *const entry = entry_.data();
+    const egg_shape *const shapes = shapes_.data();
+    const int *const shape_of = shape_of_.data();
+    long long *const spring_made = spring_made_.data();
+    double *const spring = spring_.data();
+    PairForce *const forces = forces_.data();
+    int count = 0;
+    double largest = 0.0;
 
-    for (int k = 0; k < ncontacts_; k++) {
-        const egg_contact &c = contacts_[k];
-        const int i = pairs_[which_[k]].i, j = pairs_[which_[k]].j;
+    for (int k = 0; k < ncontacts; k++) {
+        const egg_contact &c = contacts[k];
+        const int i = pairs[which[k]].i, j = pairs[which[k]].j;
         const Body bi = {{x[i][0], x[i][1]}, {v[i][0], v[i][1]}, omega[i][2]};
         const Body bj = {{x[j][0], x[j][1]}, {v[j][0], v[j][1]}, omega[j][2]};
         const double en[2] = {-c.normal[0], -c.normal[1]};  // from j towards i
         const double meff = rmass[i] * rmass[j] / (rmass[i] + rmass[j]);
         double shear[2] = {0.0, 0.0};
-        const int e = entry_[which_[k]].e;
+        const int e = entry[which[k]].e;
         if (springs) {
-            if (springs_from_store_) {
+            if (from_store) {
                 if (i < nlocal) history_->find(i, tag[j], shear);
                 else history_->find(j, tag[i], shear);
-            } else if (spring_made_[e] == last) {
-                shear[0] = spring_[2 * e];
-                shear[1] = spring_[2 * e + 1];
+            } else if (spring_made[e] == last) {
+                shear[0] = spring[2 * e];
+                shear[1] = spring[2 * e + 1];
             }
         }
         // (made in its slot: a copy from a temporary cost a store-forwarding stall)
-        forces_[k] = contact_force(law, en, c.point, c.overlap, bi, bj, meff, dt, shear, advance);
-        const PairForce &pf = forces_[k];
+        forces[k] = contact_force(law, en, c.point, c.overlap, bi, bj, meff, dt, shear, advance);
+        const PairForce &pf = forces[k];
         if (i < nlocal) {
-            contact_count_++;
-            largest_overlap_ = std::max(largest_overlap_, c.overlap / std::min(shapes_[shape_of_[i]].b, shapes_[shape_of_[j]].b));
+            count++;
+            largest = std::max(largest, c.overlap / std::min(shapes[shape_of[i]].b, shapes[shape_of[j]].b));
         }
         if (springs && advance) {
-            spring_[2 * e] = shear[0];
-            spring_[2 * e + 1] = shear[1];
-            spring_made_[e] = steps_;
+            spring[2 * e] = shear[0];
+            spring[2 * e + 1] = shear[1];
+            spring_made[e] = now;
             if (i < nlocal) added[nadded++] = {i, {tag[j], {shear[0], shear[1]}}};
             if (j < nlocal) added[nadded++] = {j, {tag[i], {shear[0], shear[1]}}};
         }
@@ -478,6 +492,8 @@ void PairEgg::compute(int eflag, int vflag)
             ev_tally_xyz(i, j, nlocal, 0, energy, 0.0, pf.f[0], pf.f[1], 0.0, x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0);
         }
     }
+    contact_count_ = count;
+    largest_overlap_ = largest;
     if (springs && advance) {
         history_->commit(nlocal, nadded);
         springs_from_store_ = false;
