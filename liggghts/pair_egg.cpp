@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <initializer_list>
 #include <string>
@@ -389,14 +390,24 @@ void PairEgg::contacts()
                                 egg_strerror(status) + " (a position or angle not finite?)";
         stop_one(lmp, FLERR, msg);
     }
-    if (skip_apart_)
+    if (skip_apart_) {
+        double *const expiry_of = expiry_.data(), *const hint = hint_.data();
+        const double *const gaps = gaps_.data(), *const written = hints_.data();
+        const bool warm = warm_;
         for (int k = 0; k < npairs; k++) {
             const Entry &c = cand[k];
-            // (gaps_[k] > 0 ? gaps_[k] + paths : 0, by a product: which is a coin toss in a gas)
-            expiry_[c.e] = (gaps_[k] + (path[c.i] + path[c.j])) * (gaps_[k] > 0.0);
-            if (warm_ || gaps_[k] > 0.0)
-                std::memcpy(&hint_[c.e * EGG_HINT_DOUBLES], &hints_[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
+            // gaps[k] > 0 ? gaps[k] + paths : 0, by a mask on the bits:
+            // which is a coin toss in a gas, and GCC made a branch of a
+            // product by (gaps[k] > 0)
+            const double sum = gaps[k] + (path[c.i] + path[c.j]);
+            std::uint64_t bits;
+            std::memcpy(&bits, &sum, sizeof bits);
+            bits &= -static_cast<std::uint64_t>(gaps[k] > 0.0);
+            std::memcpy(&expiry_of[c.e], &bits, sizeof bits);
+            if (warm || gaps[k] > 0.0)
+                std::memcpy(&hint[c.e * EGG_HINT_DOUBLES], &written[k * EGG_HINT_DOUBLES], sizeof(double) * EGG_HINT_DOUBLES);
         }
+    }
     neighbours_ = entries;
     skipped_ = entries - npairs;
     ncontacts_ = count;
