@@ -23,7 +23,9 @@
 namespace egg {
 namespace {
 
-constexpr int kChunk = 64;  // pairs per chunk: the unit of work of a thread
+// pairs per chunk: the unit of work of a thread (128: fewer part-filled
+// lock-step groups at the chunks' ends than 64, extreme gas -2.4%)
+constexpr int kChunk = 128;
 
 // A pair on its way through the lock-step searches.
 struct PairWork {

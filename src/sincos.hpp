@@ -66,14 +66,14 @@ inline void sincos_angle(double x, double *c, double *s) {
 }
 
 // Each particle's cos and sin for a batch's chunk, where a particle meets
-// several neighbours: a memo by particle index, 256 slots by a mask (a
-// chunk's 64 pairs name at most 128 particles), on the caller's stack;
+// several neighbours: a memo by particle index, 512 slots by a mask (a
+// chunk's 128 pairs name at most 256 particles), on the caller's stack;
 // sincos_angle's values, so the same bits.  ask() names a particle ahead,
 // compute_asked() computes those four at a time; of(i) is the angle
 // function of particle i, for frame_with_angles, and computes any particle
 // not asked for, or whose slot another took.
 struct AngleMemo {
-    static constexpr int kSlots = 256, kAsked = 128;  // (a chunk's 64 pairs ask at most 128: a multiple of kWidth)
+    static constexpr int kSlots = 512, kAsked = 256;  // (a chunk's 128 pairs ask at most 256: a multiple of kWidth)
     int index[kSlots];
     double c[kSlots], s[kSlots];
     int asked = 0, slot[kAsked];
