@@ -164,6 +164,11 @@ double *restart_record(LAMMPS_NS::LAMMPS *lmp, int i, int nth);
 // naming the caller.
 PairEgg *find_pair_egg(LAMMPS_NS::LAMMPS *lmp, const char *caller);
 
+// The contiguous n x 3 block behind one of LAMMPS' per-atom arrays (x, v,
+// f, omega, torque: memory->create makes each one block, row i at 3 i);
+// null for a rank without atoms, whose array may have no rows.
+inline double *atom_block(double **a, int n) { return n > 0 ? a[0] : nullptr; }
+
 // Tangential springs of the egg-egg contacts, per owned atom and keyed by
 // the partner's atom ID, so that they migrate with the atom between ranks.
 // Both atoms of a pair hold the same spring (the pair is computed with the

@@ -100,14 +100,11 @@ struct HalfKick {
     }
 };
 
-// (an empty rank has no rows to take the blocks from)
-double *block(double **a, int n) { return n > 0 ? a[0] : nullptr; }
-
 HalfKick half_kick(const Atom *atom, double dtf, const std::vector<double> &mass_per_inertia)
 {
     const int n = atom->nlocal;
-    return HalfKick{block(atom->v, n), block(atom->omega, n),   block(atom->f, n), block(atom->torque, n),
-                    atom->rmass,       mass_per_inertia.data(), atom->type,        dtf};
+    return HalfKick{atom_block(atom->v, n),      atom_block(atom->omega, n),  atom_block(atom->f, n),
+                    atom_block(atom->torque, n), atom->rmass, mass_per_inertia.data(), atom->type, dtf};
 }
 
 }  // namespace
@@ -116,7 +113,7 @@ void FixNVEEgg::initial_integrate(int)
 {
     const HalfKick kick = half_kick(atom, dtf_, mass_per_inertia_);
     const int n = atom->nlocal;
-    double *__restrict x = block(atom->x, n);
+    double *__restrict x = atom_block(atom->x, n);
     double *__restrict theta = pair_->theta();
     const int *__restrict mask = atom->mask;
     const int bit = groupbit;

@@ -317,7 +317,7 @@ void PairEgg::contacts()
     }
     // this step's poses, and each path's step since the last (poses_ still
     // holds the last step's); x is LAMMPS' contiguous n x 3 block
-    const double *const xs = nall > 0 ? x[0] : nullptr;
+    const double *const xs = atom_block(x, nall);
     const bool paths = !fresh && skip_apart_;
     double *const path = path_.data();
     int *const shape_of = shape_of_.data();

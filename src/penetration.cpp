@@ -1058,6 +1058,10 @@ struct DepthLanes {
     CurvePointT<Vd> point2(int v) const {
         return egg_curve_point_of(a2[v], b2[v], K2[v], q2[v], c2[v], sn2[v], 1.0 + c2[v]);
     }
+    // lane l's direction and points as its pair's hint (f: its frame)
+    void hint(int l, const PairFrame &f, double length, double *h) const {
+        write_hint(f, at(nc, l), at(ns, l), at(c1, l), at(sn1, l), at(c2, l), at(sn2, l), length, h);
+    }
     // lanes [n, kDepthLanes) repeat lane 0 (valid numbers; depth_lanes_run idles them)
     void pad(int n) {
         Vd *const fields[] = {a1, b1, K1, q1, a2, b2, K2, q2, r00, r01, r10, r11, ox, oy, rho1, rho2,
@@ -1265,12 +1269,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
     DepthLanes L;
     PairFrame frames[kDepthLanes];
     int which[kDepthLanes], n = 0;
-    // lane l's direction and points as its pair's hint
-    auto lane_hint = [&](int l, double length) {
-        write_hint(frames[l], DepthLanes::at(L.nc, l), DepthLanes::at(L.ns, l), DepthLanes::at(L.c1, l),
-                   DepthLanes::at(L.sn1, l), DepthLanes::at(L.c2, l), DepthLanes::at(L.sn2, l), length,
-                   hints + EGG_HINT_DOUBLES * which[l]);
-    };
+    auto lane_hint = [&](int l, double length) { L.hint(l, frames[l], length, hints + EGG_HINT_DOUBLES * which[l]); };
     // the lanes' results, as penetration_impl writes them
     auto flush = [&]() {
         L.pad(n);
@@ -1311,11 +1310,10 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
         }
         n = 0;
     };
-    // a pair on its way to the lanes (not apart by the circles), st its
-    // start if hinted
-    auto descend = [&](int k, const PairFrame &f, CentreLine st, bool hinted) EGG_LAMBDA_INLINE {
-        const egg_pair &p = pairs[k];
-        const egg_shape &s1 = sc.shapes[sc.shape_of[p.i]], &s2 = sc.shapes[sc.shape_of[p.j]];
+    // pairs[k] (eggs s1, s2) on its way to the lanes (not apart by the
+    // circles), st its start if hinted
+    auto descend = [&](int k, const egg_shape &s1, const egg_shape &s2, const PairFrame &f, CentreLine st,
+                       bool hinted) EGG_LAMBDA_INLINE {
         // (a warm start skips the axes: its pair was touching or nearly so
         // at the last call, and the descent settles a miss as well)
         if (!hinted && axes_settle(s1, s2, f.T12, kGaps ? &gap[k - begin] : nullptr)) return;
@@ -1346,14 +1344,11 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             const double g = bound >= 0.0 ? proved_gap(bound, s1, s2) : 0.0;  // (joint_gap)
             if (g >= kHintFloor * min2(s1.b, s2.b)) {
                 gap[k - begin] = g;
-                if (DepthLanes::at(G.state, l) != 0.0)
-                    write_hint(gap_frames[l], DepthLanes::at(G.nc, l), DepthLanes::at(G.ns, l), DepthLanes::at(G.c1, l),
-                               DepthLanes::at(G.sn1, l), DepthLanes::at(G.c2, l), DepthLanes::at(G.sn2, l),
-                               kApartHint, h);
+                if (DepthLanes::at(G.state, l) != 0.0) G.hint(l, gap_frames[l], kApartHint, h);
                 continue;
             }
             h[0] = h[1] = 0.0;
-            descend(k, gap_frames[l], gap_starts[l], warm);
+            descend(k, s1, s2, gap_frames[l], gap_starts[l], warm);
         }
         ng = 0;
     };
@@ -1388,7 +1383,7 @@ EGG_INLINE void chunk(const Scene &sc, const egg_pair *pairs, int begin, int end
             if constexpr (kGaps) gap[k - begin] = circles_gap(s1, sc.poses[p.i], s2, sc.poses[p.j]);
             continue;
         }
-        descend(k, f, st, hinted);
+        descend(k, s1, s2, f, st, hinted);
     }
     if constexpr (kGaps)
         if (ng > 0) gap_flush();
